@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.20)
+project(pitch VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Determinism: strict IEEE arithmetic, no contraction of a*b+c into FMA.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+find_package(PkgConfig REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(PNG REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(ZLIB REQUIRED)
+
+enable_testing()
+
+add_subdirectory(sim)
+add_subdirectory(planner)
+add_subdirectory(agents)
+add_subdirectory(render)
+add_subdirectory(tools)
+add_subdirectory(tests)

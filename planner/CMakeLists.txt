@@ -1,0 +1,3 @@
+file(GLOB_RECURSE PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(planner STATIC ${PLANNER_SOURCES})
+target_include_directories(planner PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,121 @@
+// The simulator: one rcssserver "stadium" in process. It owns the world, the
+// parameters, the player types, the physics random stream and the referee.
+// Player commands act when executed (spec §3.2); step() runs one cycle (§3.3).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/command.hpp"
+#include "sim/params.hpp"
+#include "sim/player_type.hpp"
+#include "sim/rng.hpp"
+#include "sim/world.hpp"
+
+namespace sim {
+
+class Referee;
+
+/// Options that are not rcss parameters.
+struct SimulatorOptions {
+  bool referee_enabled = true;   ///< false: no referee at all (rcss coach_w_referee=0 with a trainer)
+  bool shuffle_objects = true;   ///< seeded shuffle of the movable objects each step, as rcss does
+};
+
+class Simulator {
+ public:
+  /// Builds a stadium; player types are generated from `seed` (or player::random_seed).
+  Simulator(const Params& params, std::uint64_t seed, SimulatorOptions options = {});
+  /// Builds a stadium with the given player types (types[0] must be the default type).
+  Simulator(const Params& params, std::vector<PlayerType> types, std::uint64_t seed,
+            SimulatorOptions options = {});
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  const Params& params() const { return params_; }
+  const ServerParams& sp() const { return params_.server; }
+  const std::vector<PlayerType>& types() const { return types_; }
+  const PlayerType& type_of(const Player& p) const { return types_[static_cast<std::size_t>(p.type)]; }
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  Rng& rng() { return rng_; }
+  Referee* referee() { return referee_.get(); }
+  const SimulatorOptions& options() const { return options_; }
+
+  // --- set-up -------------------------------------------------------------
+  /// Connects (enables) a player as rcss does at (init): parking position, recoverAll.
+  void connect(Side side, int unum, bool goalie = false);
+  void set_team_name(Side side, std::string name);
+  /// Sets a connected player's type (before kick-off) and resets its stamina.
+  void set_player_type(int slot, int type);
+
+  // --- commands and the step ------------------------------------------------
+  /// Executes one command of player `slot` now (spec §3.2): turn/kick/tackle/catch/move act
+  /// at once on the committed state; dash is recorded for the next step.
+  void execute(int slot, const Command& command);
+  void execute(int slot, const Commands& commands) {
+    for (const auto& c : commands) execute(slot, c);
+  }
+  /// One simulation step in the rcss order (spec §3.3).
+  void step();
+
+  // --- services used by commands and referees ------------------------------
+  /// Stadium::collisions (spec §6.2).
+  void collisions();
+  /// recoverAll for one player / all enabled players (spec §5).
+  void recover(Player& p);
+  void recover_all();
+  /// Stadium::kickOff (spec §7.2): acts only at a half boundary.
+  void kick_off();
+  /// Changes the play mode through the referee (announces it, resets the referees' state).
+  void change_mode(PlayMode mode);
+  /// Records a referee announcement at the current time.
+  void announce(std::string text);
+  /// Removes and returns the announcements made since the last call.
+  std::vector<RefereeMessage> take_announcements();
+  /// Releases the goalie's hold on the ball.
+  void release_ball() { world_.ball_holder = -1; }
+
+  // --- trainer (offline coach) ---------------------------------------------
+  /// (move (ball) x y [dir [vx vy]]): position and velocity, acceleration cleared.
+  void trainer_move_ball(Vec2 pos, Vec2 vel);
+  /// (move (player T U) x y [body [vx vy]]): global frame, body in degrees; collisions after.
+  void trainer_move_player(int slot, Vec2 pos, std::optional<double> body_deg, std::optional<Vec2> vel);
+  /// (recover): recoverAll for every player.
+  void trainer_recover() { recover_all(); }
+  /// (change_mode MODE).
+  void trainer_change_mode(PlayMode mode) { change_mode(mode); }
+
+ private:
+  void apply_legs_effect(Player& p);
+  void reset_command_flags(Player& p);
+  void move_objects();
+  void update_stamina(Player& p);
+  void reset_state(Player& p);
+
+  void do_dash(Player& p, const Command& c);
+  void do_turn(Player& p, const Command& c);
+  void do_turn_neck(Player& p, const Command& c);
+  void do_kick(Player& p, const Command& c);
+  void do_tackle(Player& p, const Command& c);
+  void do_catch(Player& p, const Command& c);
+  void do_move(Player& p, const Command& c);
+  void do_change_view(Player& p, const Command& c);
+  void do_say(Player& p, const Command& c);
+  void do_pointto(Player& p, const Command& c);
+  void do_attentionto(Player& p, const Command& c);
+  void do_change_focus(Player& p, const Command& c);
+
+  Params params_;
+  std::vector<PlayerType> types_;
+  SimulatorOptions options_;
+  World world_;
+  Rng rng_;
+  std::unique_ptr<Referee> referee_;
+  std::vector<RefereeMessage> pending_announcements_;
+};
+
+}  // namespace sim
