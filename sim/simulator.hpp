@@ -78,9 +78,21 @@ class Simulator {
   std::vector<RefereeMessage> take_announcements();
   /// Releases the goalie's hold on the ball.
   void release_ball() { world_.ball_holder = -1; }
+  /// Stadium::ballCaught after a successful catch (spec §4.7).
+  void ball_caught(int slot);
+
+  /// Makes the next tackle success draw come out as `success` instead of drawing
+  /// (for replaying recorded runs, where the server's own draw is known).
+  void force_next_tackle_outcome(bool success) { forced_tackle_ = success; }
+  /// Messages said in the last cycle, in execution order (heard next cycle).
+  struct Said {
+    int slot;
+    std::string message;
+  };
+  const std::vector<Said>& said() const { return said_; }
 
   // --- trainer (offline coach) ---------------------------------------------
-  /// (move (ball) x y [dir [vx vy]]): position and velocity, acceleration cleared.
+  /// (move (ball) x y [dir [vx vy]]): position and velocity; a held ball is released.
   void trainer_move_ball(Vec2 pos, Vec2 vel);
   /// (move (player T U) x y [body [vx vy]]): global frame, body in degrees; collisions after.
   void trainer_move_player(int slot, Vec2 pos, std::optional<double> body_deg, std::optional<Vec2> vel);
@@ -95,6 +107,19 @@ class Simulator {
   void move_objects();
   void update_stamina(Player& p);
   void reset_state(Player& p);
+  /// Runs the end-of-step state reset (spec §3.3 step 9) once the step's output has been read:
+  /// before the next command, trainer action or step.
+  void finish_previous_step();
+  void integrate(bool is_ball, int slot);
+  void goal_posts(Vec2& pos, Vec2& vel, Vec2& disp, double size, Player* player);
+  Vec2 wind(double weight, Vec2 vel);
+  bool ball_kickable(const Player& p) const;
+  /// The player's motion noise rate: player_rand, times prand_factor_l/r with team_actuator_noise.
+  double player_rand(const Player& p) const;
+  /// The player's kick noise rate: the type's kick_rand, times kick_rand_factor_l/r with team_actuator_noise.
+  double kick_rand(const Player& p) const;
+  /// True in the modes in which a kick has no effect (spec §4.5).
+  bool kick_forbidden() const;
 
   void do_dash(Player& p, const Command& c);
   void do_turn(Player& p, const Command& c);
@@ -116,6 +141,10 @@ class Simulator {
   Rng rng_;
   std::unique_ptr<Referee> referee_;
   std::vector<RefereeMessage> pending_announcements_;
+  std::vector<Said> said_;
+  std::optional<bool> forced_tackle_;
+  bool reset_pending_ = false;
+  std::vector<int> movable_;  ///< shuffle buffer: -1 = ball, else player slot
 };
 
 }  // namespace sim

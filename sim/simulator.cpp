@@ -1,0 +1,261 @@
+// Stadium construction, command dispatch, the order of one step (spec §3.3) and the trainer.
+#include "sim/simulator.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "sim/referee.hpp"
+
+namespace sim {
+
+Simulator::Simulator(const Params& params, std::uint64_t seed, SimulatorOptions options)
+    : Simulator(params, generate_player_types(params, static_cast<std::uint32_t>(seed)), seed, options) {}
+
+Simulator::Simulator(const Params& params, std::vector<PlayerType> types, std::uint64_t seed,
+                     SimulatorOptions options)
+    : params_(params), types_(std::move(types)), options_(options), rng_(seed, StreamId::Physics) {
+  if (types_.empty()) throw std::invalid_argument("Simulator: no player types");
+  for (int slot = 0; slot < kNumPlayers; ++slot) {
+    Player& p = world_.players[static_cast<std::size_t>(slot)];
+    p.side = slot < kTeamSize ? Side::Left : Side::Right;
+    p.unum = slot % kTeamSize + 1;
+    p.enabled = false;
+    // Parking position of an unconnected slot (spec §2.5, §11.1).
+    p.pos = {-p.unum * 3.0 * side_sign(p.side), -34.0 - 3.0};
+    p.stamina = params_.server.stamina_max;
+    p.capacity = params_.server.stamina_capacity;
+    p.arm_timer = params_.server.point_to_duration;
+    p.hear_capacity_our = p.hear_capacity_opp = params_.server.hear_max;
+  }
+  // Wind (spec §3.5).
+  const ServerParams& sp = params_.server;
+  if (sp.wind_none) {
+    world_.wind_vector = {0.0, 0.0};
+    world_.wind_rand = 0.0;
+  } else if (sp.wind_random) {
+    const double r = rng_.drand(0.0, 100.0);
+    const double th = rng_.drand(-kPi, kPi);
+    world_.wind_vector = Vec2::polar(r, th);
+    world_.wind_rand = rng_.drand(0.0, 0.5);
+  } else {
+    world_.wind_vector = Vec2::polar(sp.wind_force, deg2rad(sp.wind_dir));
+    world_.wind_rand = sp.wind_rand;
+  }
+  if (options_.referee_enabled) referee_ = std::make_unique<Referee>(*this);
+  movable_.reserve(kNumPlayers + 1);
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::connect(Side side, int unum, bool goalie) {
+  if (unum < 1 || unum > kTeamSize) throw std::invalid_argument("connect: unum out of range");
+  finish_previous_step();
+  Player& p = world_.player(side, unum);
+  p.enabled = true;
+  p.goalie = goalie;
+  p.type = 0;
+  p.pos = {-unum * 3.0 * side_sign(side), -34.0 - 3.0};
+  p.vel = p.accel = {0.0, 0.0};
+  // Q1: only the committed angle faces the own direction; the pending angle stays 0.
+  p.body = side == Side::Left ? 0.0 : kPi;
+  p.body_pending = 0.0;
+  p.neck = p.neck_pending = 0.0;
+  p.state = STAND | (goalie ? GOALIE : 0u);
+  p.synch_see = true;  // v18+ clients start in synch-see mode
+  p.view_width = ViewWidth::Normal;
+  p.view_high = true;
+  recover(p);
+}
+
+void Simulator::set_team_name(Side side, std::string name) {
+  world_.team_names[static_cast<std::size_t>(side_index(side))] = std::move(name);
+}
+
+void Simulator::set_player_type(int slot, int type) {
+  if (type < 0 || type >= static_cast<int>(types_.size()))
+    throw std::invalid_argument("set_player_type: type out of range");
+  Player& p = world_.players[static_cast<std::size_t>(slot)];
+  p.type = type;
+  recover(p);
+}
+
+void Simulator::announce(std::string text) {
+  pending_announcements_.push_back({world_.time, std::move(text)});
+}
+
+std::vector<RefereeMessage> Simulator::take_announcements() {
+  std::vector<RefereeMessage> out;
+  out.swap(pending_announcements_);
+  return out;
+}
+
+void Simulator::change_mode(PlayMode mode) {
+  finish_previous_step();
+  if (referee_) {
+    referee_->change_mode(mode);
+  } else {
+    world_.mode = mode;
+    announce(std::string(playmode_name(mode)));
+  }
+}
+
+void Simulator::kick_off() {
+  finish_previous_step();
+  if (referee_) referee_->kick_off();
+}
+
+bool Simulator::ball_kickable(const Player& p) const {
+  const double area = type_of(p).kickable_area(params_.server.ball_size);
+  return (world_.ball.pos - p.pos).r2() <= area * area;
+}
+
+void Simulator::execute(int slot, const Command& c) {
+  finish_previous_step();
+  Player& p = world_.players[static_cast<std::size_t>(slot)];
+  if (!p.enabled) return;
+  switch (c.type) {
+    case CommandType::Dash: do_dash(p, c); break;
+    case CommandType::Turn: do_turn(p, c); break;
+    case CommandType::TurnNeck: do_turn_neck(p, c); break;
+    case CommandType::Kick: do_kick(p, c); break;
+    case CommandType::Tackle: do_tackle(p, c); break;
+    case CommandType::Catch: do_catch(p, c); break;
+    case CommandType::Move: do_move(p, c); break;
+    case CommandType::ChangeView: do_change_view(p, c); break;
+    case CommandType::Say: do_say(p, c); break;
+    case CommandType::PointTo:
+    case CommandType::PointToOff: do_pointto(p, c); break;
+    case CommandType::AttentionTo:
+    case CommandType::AttentionToOff: do_attentionto(p, c); break;
+    case CommandType::ChangeFocus: do_change_focus(p, c); break;
+    case CommandType::SynchSee:
+      p.synch_see = true;
+      p.view_high = true;
+      break;
+    case CommandType::GaussianSee: p.gaussian_see = true; break;
+  }
+}
+
+void Simulator::reset_command_flags(Player& p) {
+  if (p.kick_cycles >= 0) --p.kick_cycles;
+  if (p.dash_cycles >= 0) --p.dash_cycles;
+  if (p.tackle_cycles > 0) --p.tackle_cycles;
+  if (p.foul_cycles > 0) --p.foul_cycles;
+  if (p.kick_cycles <= 0 && p.tackle_cycles == 0 && p.foul_cycles == 0) p.command_done = false;
+  p.turn_neck_done = false;
+  p.leg_l = Leg{};
+  p.leg_r = Leg{};
+}
+
+void Simulator::reset_state(Player& p) {
+  std::uint32_t keep = STAND | GOALIE | DISCARD | YELLOW_CARD | RED_CARD;
+  if (p.kick_cycles > 0) keep |= KICK | KICK_FAULT;
+  if (p.tackle_cycles > 0) keep |= TACKLE | TACKLE_FAULT;
+  if (p.foul_cycles > 0) keep |= FOUL_CHARGED;
+  p.state &= keep;
+}
+
+void Simulator::finish_previous_step() {
+  if (!reset_pending_) return;
+  reset_pending_ = false;
+  for (Player& p : world_.players) {
+    reset_state(p);
+    // Collision flags are cleared once the sense_body after the step has been read.
+    p.collided_ball = p.collided_player = p.collided_post = false;
+  }
+  said_.clear();
+}
+
+void Simulator::step() {
+  finish_previous_step();
+  const ServerParams& sp = params_.server;
+
+  // 1. Leg effects, command flags, arm timers.
+  for (Player& p : world_.players) {
+    if (!p.enabled) continue;
+    apply_legs_effect(p);
+    reset_command_flags(p);
+    ++p.arm_timer;
+  }
+
+  // 3./4. Movement and time bookkeeping for the current mode (spec §3.1).
+  const PlayMode mode_at_start = world_.mode;
+  const bool stoppage_mode = is_stoppage_mode(mode_at_start);
+  if (mode_at_start == PlayMode::BeforeKickOff) {
+    // turnMovableObjects: commit angles, zero velocities and accelerations.
+    for (Player& p : world_.players) {
+      if (!p.enabled) continue;
+      p.body = p.body_pending;
+      p.neck = p.neck_pending;
+      p.vel = p.accel = {0.0, 0.0};
+    }
+    world_.ball.vel = world_.ball.accel = {0.0, 0.0};
+    ++world_.stoppage;
+  } else if (mode_at_start == PlayMode::TimeOver) {
+    ++world_.stoppage;
+  } else {
+    if (stoppage_mode) world_.ball_holder = -1;
+    if (referee_) referee_->before_move();
+    move_objects();
+    if (stoppage_mode) {
+      ++world_.stoppage;
+    } else {
+      ++world_.time;
+      world_.stoppage = 0;
+    }
+  }
+
+  // 5. Referees.
+  if (referee_ && mode_at_start != PlayMode::TimeOver) referee_->analyse();
+  if (stoppage_mode && world_.mode != mode_at_start) {
+    // Leaving a stoppage mode advances time after the referees have run (spec §3.1).
+    ++world_.time;
+    world_.stoppage = 0;
+  }
+
+  // 6. Stamina and capacities.
+  for (Player& p : world_.players) {
+    if (!p.enabled) continue;
+    update_stamina(p);
+    p.hear_capacity_our = std::min(p.hear_capacity_our + sp.hear_inc, sp.hear_max);
+    p.hear_capacity_opp = std::min(p.hear_capacity_opp + sp.hear_inc, sp.hear_max);
+    if (p.catch_ban > 0) --p.catch_ban;
+  }
+
+  // 9. resetState runs after the step's output (log, sense_body) has been produced.
+  reset_pending_ = true;
+}
+
+void Simulator::ball_caught(int slot) {
+  const Player& g = world_.players[static_cast<std::size_t>(slot)];
+  const bool shootout = world_.mode >= PlayMode::PenaltySetup_Left && world_.mode <= PlayMode::PenaltyScore_Right;
+  if (!shootout) announce(g.side == Side::Left ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
+  collisions();
+  if (referee_) {
+    referee_->ball_touched(slot);
+    referee_->ball_caught(slot);
+  }
+  if (world_.mode == PlayMode::FreeKick_Left || world_.mode == PlayMode::FreeKick_Right)
+    world_.ball_holder = slot;
+}
+
+void Simulator::trainer_move_ball(Vec2 pos, Vec2 vel) {
+  finish_previous_step();
+  world_.ball.pos = pos;
+  world_.ball.vel = vel;
+  world_.ball_holder = -1;
+}
+
+void Simulator::trainer_move_player(int slot, Vec2 pos, std::optional<double> body_deg,
+                                    std::optional<Vec2> vel) {
+  finish_previous_step();
+  Player& p = world_.players[static_cast<std::size_t>(slot)];
+  p.pos = pos;
+  if (body_deg) {
+    p.body = p.body_pending = normalize_angle(deg2rad(*body_deg));
+  }
+  if (vel) p.vel = *vel;
+  collisions();
+}
+
+}  // namespace sim
