@@ -1,8 +1,12 @@
 // The referees of rcssserver (spec §7) bundled in one object: TimeRef, BallStuckRef,
-// OffsideRef, FreeKickRef, TouchRef, CatchRef, FoulRef, IllegalDefenseRef, KeepawayRef
-// and PenaltyRef, with the play-mode changes and set-play placements they make.
+// OffsideRef, FreeKickRef, TouchRef, CatchRef, FoulRef, IllegalDefenseRef and PenaltyRef
+// (KeepawayRef is left out: `keepaway` is off by default and ignored), with the play-mode
+// changes and set-play placements they make.
 // The simulator calls the event hooks as rcss's Stadium does; analyse() runs once per step.
+// The machinery lives in sim/referee_core.hpp and sim/referee_components.hpp.
 #pragma once
+#include <memory>
+#include <vector>
 
 #include "sim/playmode.hpp"
 #include "sim/world.hpp"
@@ -10,6 +14,17 @@
 namespace sim {
 
 class Simulator;
+
+namespace referee {
+class Core;
+
+/// A type change made by the referee (the first kick-off's assignment), to be told to the
+/// clients as (change_player_type UNUM TYPE) to teammates and (change_player_type UNUM) to opponents.
+struct Substitution {
+  int slot = 0;
+  int type = 0;
+};
+}  // namespace referee
 
 class Referee {
  public:
@@ -35,13 +50,25 @@ class Referee {
 
   /// Stadium::kickOff (spec §7.2).
   void kick_off();
-  /// Called at the start of the movement phase, before objects move (remembers the ball position).
-  void before_move();
+  /// Called at the start of the movement phase. Nothing to do: as in rcss, the "previous
+  /// ball position" of the goal-line test is the one left by the last analyse().
+  void before_move() {}
+
+  /// The side that takes the current set play (Neutral after a drop ball).
+  Side kick_off_side() const;
+  /// The winner of a shoot-out decided by coin toss (pen_random_winner), Neutral otherwise.
+  Side penalty_winner() const;
+  /// The type changes of the first kick-off's automatic assignment (spec §2.4) made since the
+  /// last call: the simulator owes (change_player_type ...) messages for them.
+  std::vector<referee::Substitution> take_substitutions();
+
+  /// The machinery, for tests and tools that inspect referee state.
+  referee::Core& core() { return *core_; }
 
  private:
-  struct State;
-  Simulator& sim_;
-  State* s_;
+  class Adapter;
+  std::unique_ptr<Adapter> adapter_;
+  std::unique_ptr<referee::Core> core_;
 };
 
 }  // namespace sim
