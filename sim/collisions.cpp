@@ -1,5 +1,6 @@
 // Ball–player and player–player collisions (spec §6.2): iterative symmetric separation,
 // at most 10 passes, then v *= -0.1 once for every object that collided.
+#include <algorithm>
 #include <array>
 
 #include "sim/referee.hpp"
@@ -33,31 +34,44 @@ void separate(Vec2 a, double sa, Vec2 b, double sb, Rng& rng, Vec2& target_a, Ve
 void Simulator::collisions() {
   const ServerParams& sp = params_.server;
   Ball& ball = world_.ball;
+
+  // The enabled players, with their sizes, in slot order.
+  std::array<int, kNumPlayers> slots{};
+  std::array<double, kNumPlayers> sizes{};
+  int n = 0;
+  double max_size = 0.0;
+  for (int slot = 0; slot < kNumPlayers; ++slot) {
+    const Player& p = world_.players[static_cast<std::size_t>(slot)];
+    if (!p.enabled) continue;
+    slots[static_cast<std::size_t>(n)] = slot;
+    sizes[static_cast<std::size_t>(n)] = type_of(p).player_size;
+    max_size = std::max(max_size, sizes[static_cast<std::size_t>(n)]);
+    ++n;
+  }
+
   bool ball_collided = false;
   std::array<bool, kNumPlayers> collided{};
-  Vec2 ball_accum;
-  int ball_count = 0;
+  std::array<Vec2, kNumPlayers> accum{};
+  std::array<int, kNumPlayers> counts{};
 
   for (int pass = 0; pass < 10; ++pass) {
     bool found = false;
-    ball_accum = {0.0, 0.0};
-    ball_count = 0;
-    for (Player& p : world_.players) {
-      p.pos_accum = {0.0, 0.0};
-      p.accum_count = 0;
-    }
+    Vec2 ball_accum;
+    int ball_count = 0;
+    accum.fill(Vec2{});
+    counts.fill(0);
 
     // Ball–player.
     if (world_.ball_holder < 0) {
-      for (int slot = 0; slot < kNumPlayers; ++slot) {
+      for (int k = 0; k < n; ++k) {
+        const int slot = slots[static_cast<std::size_t>(k)];
         Player& p = world_.players[static_cast<std::size_t>(slot)];
-        if (!p.enabled) continue;
-        const double size = type_of(p).player_size;
+        const double size = sizes[static_cast<std::size_t>(k)];
         const double reach = sp.ball_size + size;
         if ((ball.pos - p.pos).r2() >= reach * reach) continue;
         found = true;
         ball_collided = true;
-        collided[static_cast<std::size_t>(slot)] = true;
+        collided[static_cast<std::size_t>(k)] = true;
         p.state |= BALL_COLLIDE | BALL_TO_PLAYER;
         p.collided_ball = true;
         if (referee_) referee_->ball_touched(slot);
@@ -66,26 +80,27 @@ void Simulator::collisions() {
           separate(ball.pos, sp.ball_size, p.pos, size, rng_, tb, tp);
           ball_accum += tb;
           ++ball_count;
-          p.pos_accum += tp;
-          ++p.accum_count;
+          accum[static_cast<std::size_t>(k)] += tp;
         } else {
+          // Outside play_on the ball stays put and only the player is pushed.
           Vec2 off = p.pos - ball.pos;
           if (off.r() < kEps) off = Vec2::polar(1.0, rng_.drand(-kPi, kPi));
-          p.pos_accum += ball.pos + off.normalized(reach + kEps);
-          ++p.accum_count;
+          accum[static_cast<std::size_t>(k)] += ball.pos + off.normalized(reach + kEps);
         }
+        ++counts[static_cast<std::size_t>(k)];
       }
     }
 
-    // Player–player.
-    for (int i = 0; i < kNumPlayers; ++i) {
-      Player& a = world_.players[static_cast<std::size_t>(i)];
-      if (!a.enabled) continue;
-      const double sa = type_of(a).player_size;
-      for (int j = i + 1; j < kNumPlayers; ++j) {
-        Player& b = world_.players[static_cast<std::size_t>(j)];
-        if (!b.enabled) continue;
-        const double sb = type_of(b).player_size;
+    // Player–player, pairs i < j in slot order.
+    const double max_reach = 2.0 * max_size;
+    for (int i = 0; i < n; ++i) {
+      Player& a = world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(i)])];
+      const double sa = sizes[static_cast<std::size_t>(i)];
+      for (int j = i + 1; j < n; ++j) {
+        Player& b = world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(j)])];
+        const double dx = a.pos.x - b.pos.x;
+        if (dx >= max_reach || dx <= -max_reach) continue;  // cheap reject before the exact test
+        const double sb = sizes[static_cast<std::size_t>(j)];
         if ((a.pos - b.pos).r2() >= (sa + sb) * (sa + sb)) continue;
         found = true;
         collided[static_cast<std::size_t>(i)] = collided[static_cast<std::size_t>(j)] = true;
@@ -94,22 +109,26 @@ void Simulator::collisions() {
         a.collided_player = b.collided_player = true;
         Vec2 ta, tb;
         separate(a.pos, sa, b.pos, sb, rng_, ta, tb);
-        a.pos_accum += ta;
-        ++a.accum_count;
-        b.pos_accum += tb;
-        ++b.accum_count;
+        accum[static_cast<std::size_t>(i)] += ta;
+        ++counts[static_cast<std::size_t>(i)];
+        accum[static_cast<std::size_t>(j)] += tb;
+        ++counts[static_cast<std::size_t>(j)];
       }
     }
 
     if (!found) break;
+    // Every object that collided in this pass moves to the mean of its targets.
     if (ball_count > 0) ball.pos = ball_accum / static_cast<double>(ball_count);
-    for (Player& p : world_.players)
-      if (p.accum_count > 0) p.pos = p.pos_accum / static_cast<double>(p.accum_count);
+    for (int k = 0; k < n; ++k)
+      if (counts[static_cast<std::size_t>(k)] > 0)
+        world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(k)])].pos =
+            accum[static_cast<std::size_t>(k)] / static_cast<double>(counts[static_cast<std::size_t>(k)]);
   }
 
   if (ball_collided) ball.vel *= -0.1;
-  for (int slot = 0; slot < kNumPlayers; ++slot)
-    if (collided[static_cast<std::size_t>(slot)]) world_.players[static_cast<std::size_t>(slot)].vel *= -0.1;
+  for (int k = 0; k < n; ++k)
+    if (collided[static_cast<std::size_t>(k)])
+      world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(k)])].vel *= -0.1;
 }
 
 }  // namespace sim

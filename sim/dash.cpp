@@ -18,9 +18,10 @@ void set_leg(Leg& leg, const ServerParams& sp, double power, double dir) {
   leg.dir = d;
 }
 
-/// Leg::calcDashAccel: the acceleration one leg contributes with stamina share `c`.
+/// Leg::calcDashAccel: the acceleration one leg contributes with stamina share `c`;
+/// `dir_unit` is polar(1, normalize_angle(body + dir)), computed once by the caller.
 Vec2 leg_accel(const Leg& leg, double c, const ServerParams& sp, double effort,
-               double dash_power_rate, double body, double slowness) {
+               double dash_power_rate, Vec2 dir_unit, double slowness) {
   const double power = std::clamp(leg.power < 0.0 ? -c : 2.0 * c, sp.min_dash_power, sp.max_dash_power);
   const double abs_dir = std::fabs(leg.dir);
   const double dir_rate = std::clamp(
@@ -29,7 +30,7 @@ Vec2 leg_accel(const Leg& leg, double c, const ServerParams& sp, double effort,
       0.0, 1.0);
   double edp = std::fabs(effort * power * dir_rate * dash_power_rate);
   edp /= slowness;  // slowness_on_top for y < 0, else 1
-  Vec2 accel = Vec2::polar(edp, normalize_angle(body + deg2rad(leg.dir)));
+  Vec2 accel{edp * dir_unit.x, edp * dir_unit.y};
   if (power < 0.0) accel = -accel;
   return accel;
 }
@@ -79,8 +80,13 @@ void Simulator::apply_legs_effect(Player& p) {
   double slowness = 1.0;
   if (p.pos.y < 0.0)
     slowness = p.side == Side::Left ? sp.slowness_on_top_for_left_team : sp.slowness_on_top_for_right_team;
-  const Vec2 accel_l = leg_accel(p.leg_l, cl, sp, p.effort, t.dash_power_rate, p.body, slowness);
-  const Vec2 accel_r = leg_accel(p.leg_r, cr, sp, p.effort, t.dash_power_rate, p.body, slowness);
+  // cos/sin of each leg's direction, computed once when the legs (and the body) agree.
+  const double angle_l = normalize_angle(p.body + deg2rad(p.leg_l.dir));
+  const double angle_r = normalize_angle(p.body + deg2rad(p.leg_r.dir));
+  const Vec2 unit_l = Vec2::polar(1.0, angle_l);
+  const Vec2 unit_r = angle_r == angle_l ? unit_l : Vec2::polar(1.0, angle_r);
+  const Vec2 accel_l = leg_accel(p.leg_l, cl, sp, p.effort, t.dash_power_rate, unit_l, slowness);
+  const Vec2 accel_r = leg_accel(p.leg_r, cr, sp, p.effort, t.dash_power_rate, unit_r, slowness);
   const Vec2 v_l = p.vel + accel_l;
   const Vec2 v_r = p.vel + accel_r;
   const Vec2 new_v = (v_l + v_r) / 2.0;
@@ -88,7 +94,7 @@ void Simulator::apply_legs_effect(Player& p) {
 
   // Q4: the rotation is applied whenever the left leg holds a dash.
   if (p.leg_l.dash) {
-    const Vec2 u = Vec2::polar(1.0, p.body);
+    const Vec2 u = angle_l == p.body ? unit_l : Vec2::polar(1.0, p.body);
     const double omega = (v_l.dot(u) - v_r.dot(u)) / (2.0 * t.player_size);
     const double rand = player_rand(p);
     p.body_pending = normalize_angle(p.body + (1.0 + rng_.drand(-rand, rand)) * omega);

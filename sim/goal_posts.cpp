@@ -33,6 +33,9 @@ double entry_time(Vec2 p, Vec2 d, Vec2 c, double r) {
 void Simulator::goal_posts(Vec2& pos, Vec2& vel, Vec2& disp, double size, Player* player) {
   const double goal_width = params_.server.goal_width;
   const double radius = kGoalPostRadius + size;
+  // Far from both goal lines over the whole step: no post can be touched (exact early out).
+  const double reach_x = kHalfPitchLength - kGoalPostRadius - radius;
+  if (std::fabs(pos.x) < reach_x && std::fabs(pos.x + disp.x) < reach_x) return;
   auto record = [&]() {
     if (player) {
       player->state |= POST_COLLIDE;

@@ -103,9 +103,6 @@ struct Player {
 
   // Collision flags since the last sense_body.
   bool collided_ball = false, collided_player = false, collided_post = false;
-
-  Vec2 pos_accum;            ///< collision pass accumulator (internal)
-  int accum_count = 0;       ///< collision pass accumulator count (internal)
 };
 
 /// A referee announcement (spec §7.13), heard by players and written to the logs.
