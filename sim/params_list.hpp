@@ -5,7 +5,7 @@
 #include <string>
 
 #define PITCH_SERVER_PARAMS(X) \
-  X(double, server_param, (audio_cut_dist 50.0) \
+  X(double, audio_cut_dist, 50.0) \
   X(bool, auto_mode, false) \
   X(double, back_dash_rate, 0.7) \
   X(bool, back_passes, true) \
@@ -209,7 +209,7 @@
   X(bool, wind_random, false) \
 
 #define PITCH_PLAYER_PARAMS(X) \
-  X(double, player_param, (allow_mult_default_type 0) \
+  X(bool, allow_mult_default_type, false) \
   X(double, catchable_area_l_stretch_max, 1.3) \
   X(double, catchable_area_l_stretch_min, 1.0) \
   X(double, dash_power_rate_delta_max, 0.0) \
@@ -237,4 +237,4 @@
   X(int, pt_max, 1) \
   X(int, random_seed, -1) \
   X(double, stamina_inc_max_delta_factor, 0.0) \
-  X(int, subs_max, 3) \
+  X(int, subs_max, 3)
