@@ -1,11 +1,13 @@
 // Malformed configuration files and command-line overrides: each stops with one
 // line that names the file, the line and the key, so a user can fix it at once.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <cstdio>
 
 #include "sim/config.hpp"
 
@@ -228,6 +230,51 @@ TEST_F(ConfigErrors, OverrideBreakingAPairThroughLoadParams) {
   ASSERT_TRUE(last_);
   EXPECT_EQ(last_->line(), 0);
   EXPECT_EQ(last_->file(), "command line");
+}
+
+// The pitch binary beside this test (build/tools/pitch next to build/tests/test_tools),
+// or "" when it has not been built.
+std::string pitch_binary() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const fs::path pitch = self.parent_path().parent_path() / "tools" / "pitch";
+  return fs::exists(pitch, ec) ? pitch.string() : "";
+}
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+RunResult run(const std::string& command) {
+  RunResult r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// Through the real command: `pitch match` stops with exit code 2 and the one-line message.
+TEST_F(ConfigErrors, PitchMatchExitsWithTheMessage) {
+  const std::string pitch = pitch_binary();
+  if (pitch.empty()) GTEST_SKIP() << "build the pitch_bin target to run this test";
+  write("server.conf", "server::ball_decay = 0.94\nserver::ball_rand = lots\n");
+  const RunResult bad_file = run("'" + pitch + "' match --config-dir '" + dir_ + "'");
+  EXPECT_EQ(bad_file.exit_code, 2);
+  EXPECT_NE(bad_file.output.find(server_conf() + ":2: server::ball_rand: value 'lots' is not a number"),
+            std::string::npos)
+      << bad_file.output;
+
+  write("server.conf", "server::ball_decay = 0.94\n");
+  const RunResult bad_arg = run("'" + pitch + "' match --config-dir '" + dir_ + "' --server::half_time=abc");
+  EXPECT_EQ(bad_arg.exit_code, 2);
+  EXPECT_NE(bad_arg.output.find("command line: server::half_time: value 'abc' is not an integer"),
+            std::string::npos)
+      << bad_arg.output;
 }
 
 }  // namespace
