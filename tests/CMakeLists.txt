@@ -8,6 +8,8 @@ foreach(suite sim agents planner render tools)
     target_compile_definitions(test_${suite} PRIVATE PITCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                PITCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # End-to-end tests run the pitch binary itself.
+    add_dependencies(test_${suite} pitch_bin)
   endif()
 endforeach()
 
