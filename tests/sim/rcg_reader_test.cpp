@@ -20,15 +20,22 @@ const std::string kData = PITCH_TEST_DATA;
 const std::string kLog600 = kData + "/rcg/helios-vs-helios-600cycles.rcg.gz";
 const std::string kLogFull = kData + "/rcg/helios-vs-helios-full.rcg.gz";
 
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::temp_directory_path() /
-                 ("pitch_rcg_reader_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                  std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh directory per test (tests run as separate processes, possibly in parallel),
+// removed when the test ends.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path = fs::temp_directory_path() / ("pitch_rcg_reader_" + std::string(info->test_suite_name()) + "_" +
+                                        info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
 
 std::string read_text(const std::string& path) {
   gzFile gz = gzopen(path.c_str(), "rb");
@@ -246,7 +253,8 @@ TEST(RcgReader, ShortLogModesAndConversions) {
 }
 
 TEST(RcgReader, PlainTextAndGzipReadAlike) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   write_bytes(dir / "plain.rcg", read_text(kLog600));
   const RcgLog plain = read_rcg((dir / "plain.rcg").string());
   const RcgLog gz = read_rcg(kLog600);
@@ -273,7 +281,8 @@ TEST(RcgReaderErrors, LineCutInTheMiddle) {
 }
 
 TEST(RcgReaderErrors, TruncatedCompressedFile) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   const std::string bytes = read_bytes(kLog600);
   write_bytes(dir / "cut.rcg.gz", bytes.substr(0, bytes.size() / 2));
   try {

@@ -25,16 +25,22 @@ const std::string kData = PITCH_TEST_DATA;
 const std::string kLog600 = kData + "/rcg/helios-vs-helios-600cycles.rcg.gz";
 const std::string kLogFull = kData + "/rcg/helios-vs-helios-full.rcg.gz";
 
-// A fresh directory per test (tests run as separate processes, possibly in parallel).
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::temp_directory_path() /
-                 ("pitch_rcg_writer_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                  std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh directory per test (tests run as separate processes, possibly in parallel),
+// removed when the test ends.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path = fs::temp_directory_path() / ("pitch_rcg_writer_" + std::string(info->test_suite_name()) + "_" +
+                                        info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
 
 std::string read_text(const std::string& path) {
   gzFile gz = gzopen(path.c_str(), "rb");
@@ -341,7 +347,8 @@ TEST(RcgHeader, PlayerTypeLinesOfTheRealLog) {
 // --- the writer ---------------------------------------------------------------------------------
 
 TEST(RcgWriter, WholeRealLogsAreReproducedByteForByte) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   for (const std::string& path : {kLog600, kLogFull}) {
     const RcgLog log = read_rcg(path);
     const Params params = params_from_log(log);
@@ -361,7 +368,8 @@ TEST(RcgWriter, WholeRealLogsAreReproducedByteForByte) {
 }
 
 TEST(RcgWriter, LoggingRulesForModesTeamsAndTimeOver) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   const std::string target = (dir / "rules.rcg").string();
   Params params;
   RcgWriter w(target, 6);
@@ -415,7 +423,8 @@ TEST(RcgWriter, LoggingRulesForModesTeamsAndTimeOver) {
 
 TEST(RcgWriter, NoTeamLineWhileNamesAndScoresAreStillTheInitialOnes) {
   // rcss starts its comparison from empty names and 0-0: an unnamed 0-0 start writes no team line.
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   const std::string target = (dir / "anon.rcg").string();
   Params params;
   RcgWriter w(target, 6);
@@ -438,7 +447,8 @@ TEST(RcgWriter, NoTeamLineWhileNamesAndScoresAreStillTheInitialOnes) {
 }
 
 TEST(RcgWriter, ShootOutFieldsResultAndRenameTarget) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   Params params;
   RcgWriter w((dir / "placeholder.rcg").string(), 6);
   w.write_header(params, {});
@@ -465,7 +475,8 @@ TEST(RcgWriter, ShootOutFieldsResultAndRenameTarget) {
 }
 
 TEST(RcgWriter, SameWorldSequenceGivesIdenticalBytes) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   Params params;
   std::string texts[2];
   for (int run = 0; run < 2; ++run) {
@@ -481,7 +492,8 @@ TEST(RcgWriter, SameWorldSequenceGivesIdenticalBytes) {
 }
 
 TEST(RcgWriter, Version5RoundTripAndCompressedOutput) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   Params params;
   for (const char* name : {"v5.rcg", "v5.rcg.gz"}) {
     const std::string target = (dir / name).string();
@@ -509,7 +521,8 @@ TEST(RcgWriter, Version5RoundTripAndCompressedOutput) {
 }
 
 TEST(RcgWriter, RoundTripOfAWorldSequence) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   const std::string target = (dir / "rt.rcg").string();
   Params params;
   std::vector<World> worlds;
@@ -571,7 +584,8 @@ TEST(RcgWriter, RoundTripOfAWorldSequence) {
 }
 
 TEST(RcgWriter, ErrorsNameThePath) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   const std::string missing = (dir / "no_such_dir" / "x.rcg").string();
   try {
     RcgWriter w(missing, 6);
@@ -599,7 +613,8 @@ TEST(RcgWriter, ErrorsNameThePath) {
 }
 
 TEST(RcgWriter, DestroyedWithoutCloseLeavesOnlyTheTemporaryFile) {
-  const fs::path dir = temp_dir();
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   const std::string target = (dir / "crash.rcg").string();
   std::string temp;
   {
