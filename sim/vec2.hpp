@@ -52,8 +52,8 @@ inline double normalize_angle(double a) {
   return a;
 }
 
-inline constexpr double deg2rad(double d) { return d * kPi / 180.0; }
-inline constexpr double rad2deg(double r) { return r * 180.0 / kPi; }
+inline constexpr double deg2rad(double d) { return d * (kPi / 180.0); }
+inline constexpr double rad2deg(double r) { return r * (180.0 / kPi); }
 
 /// rcss Quantize(v, q): v if q < EPS, else rint(v/q)*q.
 inline double quantize(double v, double q) { return q < kEps ? v : std::rint(v / q) * q; }
