@@ -1,0 +1,636 @@
+// The replay: one Simulator per trace, driven exactly as the recording harness drove
+// rcssserver (README "How the server was driven"): per round r, the trainer commands one
+// at a time, then each listed player's commands, then one step; the simulated state is
+// then compared with the recorded row r+1. The replay is continuous: the simulated state
+// is never reset to the recorded one. The one exception is what the README lists as
+// random even with noise off: a tackle's success draw takes the recorded outcome (a catch
+// inside the area has probability 1, so it needs nothing).
+#include "tools/lib/conform.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "sim/simulator.hpp"
+#include "tools/lib/commands.hpp"
+
+namespace pitch::conform {
+namespace {
+
+using sim::Player;
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string hex(std::uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%x", v);
+  return buf;
+}
+
+/// a - b for angles in degrees, in (-180, 180].
+double angle_diff_deg(double a, double b) {
+  double d = std::fmod(a - b, 360.0);
+  if (d > 180.0) d -= 360.0;
+  if (d <= -180.0) d += 360.0;
+  return d;
+}
+
+/// The view cone width in degrees as the game log writes it (spec §4.9).
+double view_width_deg(const Player& p, double visible_angle_deg) {
+  const double v = sim::deg2rad(visible_angle_deg);
+  double w = v;
+  switch (p.view_width) {
+    case sim::ViewWidth::Narrow: w = p.synch_see ? v * 2.0 / 3.0 : v * 0.5; break;
+    case sim::ViewWidth::Normal: w = p.synch_see ? v * 4.0 / 3.0 : v; break;
+    case sim::ViewWidth::Wide: w = v * 2.0; break;
+  }
+  return sim::rad2deg(w);
+}
+
+std::array<int, kNumCounters> counters_of(const Player& p) {
+  const sim::Counters& c = p.count;
+  return {c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say, c.tackle, c.pointto,
+          c.attentionto, c.change_focus};
+}
+
+constexpr const char* kCounterLabels[kNumCounters] = {
+    "kick", "dash", "turn", "catch", "move", "turn_neck", "change_view", "say", "tackle", "pointto",
+    "attentionto", "change_focus"};
+
+std::string counts_text(const std::array<int, kNumCounters>& c) {
+  std::string s;
+  for (int i = 0; i < kNumCounters; ++i) {
+    if (i) s += ' ';
+    s += std::to_string(c[static_cast<std::size_t>(i)]);
+  }
+  return s;
+}
+
+/// Accumulates the comparison of simulated against recorded rows into a SegmentResult.
+class Comparer {
+ public:
+  Comparer(const Trace& trace, const Options& options, bool exact_only)
+      : trace_(trace), tol_(options.tolerance), exact_only_(exact_only) {}
+
+  /// Compares the simulator's state with the recorded state of row `round`.
+  void compare(SegmentResult& s, int round, const sim::Simulator& simulator, const RecordedState& rec) {
+    const sim::World& w = simulator.world();
+    ++s.cycles;
+    bool mode_bad = false;
+    if (rec.mode && w.mode != *rec.mode) {
+      discrete(s, round, "playmode", std::string(sim::playmode_name(w.mode)), std::string(sim::playmode_name(*rec.mode)));
+      mode_bad = true;
+    }
+    if (rec.score && (w.score[0] != (*rec.score)[0] || w.score[1] != (*rec.score)[1])) {
+      discrete(s, round, "score", std::to_string(w.score[0]) + ":" + std::to_string(w.score[1]),
+               std::to_string((*rec.score)[0]) + ":" + std::to_string((*rec.score)[1]));
+      mode_bad = true;
+    }
+    if (w.time != rec.time) {
+      discrete(s, round, "time", std::to_string(w.time), std::to_string(rec.time));
+      mode_bad = true;
+    }
+    if (mode_bad) ++s.mode_mismatches;
+
+    if (rec.ball && !exact_only_) {
+      const sim::Ball& b = w.ball;
+      cont(s, s.pos, round, "ball", "x", b.pos.x, rec.ball->x);
+      cont(s, s.pos, round, "ball", "y", b.pos.y, rec.ball->y);
+      cont(s, s.vel, round, "ball", "vx", b.vel.x, rec.ball->vx);
+      cont(s, s.vel, round, "ball", "vy", b.vel.y, rec.ball->vy);
+    }
+    for (std::size_t i = 0; i < trace_.players.size(); ++i) {
+      if (!rec.players[i]) continue;
+      compare_player(s, round, trace_.players[i], w.players[static_cast<std::size_t>(trace_.players[i].slot)],
+                     *rec.players[i], simulator.sp().visible_angle);
+    }
+  }
+
+  static void finish(SegmentResult& s, double tol) {
+    s.pass = s.pos <= tol && s.vel <= tol && s.angle <= tol && s.stamina <= tol && s.effort <= tol &&
+             s.recovery <= tol && s.capacity <= tol && s.mode_mismatches == 0 && s.state_mismatches == 0;
+  }
+
+ private:
+  void compare_player(SegmentResult& s, int round, const TracePlayer& tp, const Player& p, const PlayerState& r,
+                      double visible_angle) {
+    const std::string& id = tp.id;
+    if (!exact_only_) {
+      cont(s, s.pos, round, id, "x", p.pos.x, r.x);
+      cont(s, s.pos, round, id, "y", p.pos.y, r.y);
+      cont(s, s.vel, round, id, "vx", p.vel.x, r.vx);
+      cont(s, s.vel, round, id, "vy", p.vel.y, r.vy);
+      const double body = sim::rad2deg(p.body);
+      const double neck = sim::rad2deg(p.neck);
+      cont_err(s, s.angle, round, id, "body", body, r.body, std::fabs(angle_diff_deg(body, r.body)));
+      cont_err(s, s.angle, round, id, "neck", neck, r.neck, std::fabs(angle_diff_deg(neck, r.neck)));
+    }
+    cont(s, s.stamina, round, id, "stamina", p.stamina, r.stamina);
+    cont(s, s.effort, round, id, "effort", p.effort, r.effort);
+    cont(s, s.recovery, round, id, "recovery", p.recovery, r.recovery);
+    cont(s, s.capacity, round, id, "capacity", p.capacity, r.capacity);
+
+    bool bad = false;
+    if (p.state != r.state) {
+      discrete(s, round, id + ".state", hex(p.state), hex(r.state));
+      bad = true;
+    }
+    const auto counts = counters_of(p);
+    for (std::size_t k = 0; k < kNumCounters; ++k) {
+      if (counts[k] != r.counts[k]) {
+        discrete(s, round, id + ".counts." + kCounterLabels[k], counts_text(counts), counts_text(r.counts));
+        bad = true;
+        break;
+      }
+    }
+    if (p.type != r.type) {
+      discrete(s, round, id + ".type", std::to_string(p.type), std::to_string(r.type));
+      bad = true;
+    }
+    const double width = view_width_deg(p, visible_angle);
+    if (p.view_high != r.view_high || !(std::fabs(width - r.view_width_deg) <= tol_)) {
+      discrete(s, round, id + ".view", std::string(p.view_high ? "h " : "l ") + num(width),
+               std::string(r.view_high ? "h " : "l ") + num(r.view_width_deg));
+      bad = true;
+    }
+    const double focus_dir = sim::rad2deg(p.focus_dir);
+    if (!(std::fabs(p.focus_dist - r.focus_dist) <= tol_) ||
+        !(std::fabs(angle_diff_deg(focus_dir, r.focus_dir_deg)) <= tol_)) {
+      discrete(s, round, id + ".focus_point", num(p.focus_dist) + " " + num(focus_dir),
+               num(r.focus_dist) + " " + num(r.focus_dir_deg));
+      bad = true;
+    }
+    if (bad) ++s.state_mismatches;
+  }
+
+  void cont(SegmentResult& s, double& bucket, int round, const std::string& obj, const char* field, double sim_v,
+            double rec_v) {
+    cont_err(s, bucket, round, obj, field, sim_v, rec_v, std::fabs(sim_v - rec_v));
+  }
+
+  void cont_err(SegmentResult& s, double& bucket, int round, const std::string& obj, const char* field,
+                double sim_v, double rec_v, double err) {
+    if (std::isnan(err)) err = INFINITY;  // a NaN in the simulation is the worst error there is
+    if (err > bucket) bucket = err;
+    if (!(err > tol_)) return;
+    if (!s.first.set()) s.first = {obj + "." + field, round, num(sim_v), num(rec_v), err};
+    if (err > s.worst.error) s.worst = {obj + "." + field, round, num(sim_v), num(rec_v), err};
+  }
+
+  void discrete(SegmentResult& s, int round, const std::string& field, std::string sim_v, std::string rec_v) {
+    if (!s.first.set()) s.first = {field, round, std::move(sim_v), std::move(rec_v), 0.0};
+  }
+
+  const Trace& trace_;
+  double tol_;
+  bool exact_only_;
+};
+
+/// One KS probe of a noise-on trace: a field of one object, read `offset` rows after a
+/// repetition's first round, or at its result row (`offset` < 0).
+struct Probe {
+  int object = -1;  ///< -1: the ball; otherwise a TracePlayer index
+  const char* field = "x";
+  int offset = -1;
+  std::string name;
+};
+
+double probe_value(const Probe& pr, const RecordedState& s, bool& ok) {
+  ok = true;
+  if (pr.object < 0) {
+    if (!s.ball) return ok = false, 0.0;
+    const BallState& b = *s.ball;
+    const std::string_view f = pr.field;
+    return f == "x" ? b.x : f == "y" ? b.y : f == "vx" ? b.vx : b.vy;
+  }
+  const auto& p = s.players[static_cast<std::size_t>(pr.object)];
+  if (!p) return ok = false, 0.0;
+  const std::string_view f = pr.field;
+  return f == "x" ? p->x : f == "y" ? p->y : f == "vx" ? p->vx : p->vy;
+}
+
+double probe_value(const Probe& pr, const Trace& t, const sim::World& w) {
+  const std::string_view f = pr.field;
+  sim::Vec2 pos, vel;
+  if (pr.object < 0) {
+    pos = w.ball.pos;
+    vel = w.ball.vel;
+  } else {
+    const Player& p = w.players[static_cast<std::size_t>(t.players[static_cast<std::size_t>(pr.object)].slot)];
+    pos = p.pos;
+    vel = p.vel;
+  }
+  return f == "x" ? pos.x : f == "y" ? pos.y : f == "vx" ? vel.x : vel.y;
+}
+
+/// The fields the README gives distributions for; for another noise-on scenario, the final
+/// x and y of every recorded object.
+std::vector<Probe> probes_for(const Trace& t) {
+  auto starts = [&](const char* prefix) { return t.scenario.rfind(prefix, 0) == 0; };
+  std::vector<Probe> probes;
+  if (starts("noise_dash")) {
+    probes = {{0, "x", -1, ""}, {0, "y", -1, ""}};
+  } else if (starts("noise_kick")) {
+    probes = {{-1, "vx", 1, ""}};
+  } else if (starts("noise_roll")) {
+    probes = {{-1, "x", -1, ""}, {-1, "y", -1, ""}};
+  } else {
+    const Segment* rep = nullptr;
+    for (const Segment& s : t.segments)
+      if (s.rep) rep = rep ? rep : &s;
+    if (rep != nullptr) {
+      if (rep->final_state.ball) probes.insert(probes.end(), {{-1, "x", -1, ""}, {-1, "y", -1, ""}});
+      for (std::size_t i = 0; i < t.players.size(); ++i)
+        if (rep->final_state.players[i])
+          probes.insert(probes.end(), {{static_cast<int>(i), "x", -1, ""}, {static_cast<int>(i), "y", -1, ""}});
+    }
+  }
+  for (Probe& p : probes) {
+    p.name = (p.object < 0 ? std::string("ball") : t.players[static_cast<std::size_t>(p.object)].id) + "." +
+             p.field + (p.offset < 0 ? std::string("@final") : "@+" + std::to_string(p.offset));
+  }
+  return probes;
+}
+
+/// Applies one trainer command as the trainer's (move ...), (recover), (change_mode ...) do.
+void apply_trainer(sim::Simulator& simulator, const TrainerCommand& c) {
+  switch (c.kind) {
+    case TrainerCommand::Kind::MoveBall:
+      // The direction field is parsed and ignored for the ball; without a velocity it is 0.
+      simulator.trainer_move_ball(c.pos, c.vel.value_or(sim::Vec2{0.0, 0.0}));
+      break;
+    case TrainerCommand::Kind::MovePlayer: simulator.trainer_move_player(c.slot, c.pos, c.dir, c.vel); break;
+    case TrainerCommand::Kind::Recover: simulator.trainer_recover(); break;
+    case TrainerCommand::Kind::ChangeMode: simulator.trainer_change_mode(c.mode); break;
+  }
+}
+
+}  // namespace
+
+bool FileResult::pass() const {
+  if (!note.empty() && segments.empty() && noise_fields.empty()) return false;
+  for (const SegmentResult& s : segments)
+    if (!s.pass) return false;
+  for (const NoiseFieldResult& f : noise_fields)
+    if (!f.pass) return false;
+  return !noise || noise_deterministic.pass;
+}
+
+FileResult replay_trace(const Trace& t, const Options& options) {
+  FileResult out;
+  out.path = t.path;
+  out.scenario = t.scenario;
+  out.noise = t.noise;
+  out.warnings = t.warnings;
+
+  sim::SimulatorOptions sim_options;
+  sim_options.referee_enabled = t.referee_enabled;
+  sim::Simulator simulator(t.params, std::vector<sim::PlayerType>{t.type0}, t.seed, sim_options);
+  bool named[2] = {false, false};
+  for (const TracePlayer& p : t.players) {
+    const int side = sim::side_index(p.side);
+    if (!named[side]) simulator.set_team_name(p.side, p.team);
+    named[side] = true;
+  }
+  if (!named[0]) simulator.set_team_name(sim::Side::Left, "Left");
+  if (!named[1]) simulator.set_team_name(sim::Side::Right, "Right");
+  bool old_protocol = false;
+  for (const TracePlayer& p : t.players) {
+    simulator.connect(p.side, p.unum, p.goalie);
+    // Clients before v18 do not start in synch-see mode (spec §4.9).
+    if (p.version < 18) {
+      simulator.world().players[static_cast<std::size_t>(p.slot)].synch_see = false;
+      old_protocol = true;
+    }
+  }
+
+  // The segment that owns each round's commands; its row collects the comparison of row r+1.
+  std::vector<int> seg_of_round(t.rounds.size(), -1);
+  for (std::size_t k = 0; k < t.segments.size(); ++k)
+    for (int r = t.segments[k].first_round; r <= t.segments[k].last_round; ++r)
+      seg_of_round[static_cast<std::size_t>(r)] = static_cast<int>(k);
+
+  std::vector<SegmentResult> rows(t.segments.size());
+  for (std::size_t k = 0; k < t.segments.size(); ++k) rows[k].segment = t.segments[k].name;
+  SegmentResult& exact = out.noise_deterministic;
+  exact.segment = "(all rounds, exact fields)";
+  Comparer comparer(t, options, /*exact_only=*/t.noise);
+
+  const std::vector<Probe> probes = t.noise ? probes_for(t) : std::vector<Probe>{};
+  std::vector<NoiseFieldResult> fields(probes.size());
+  for (std::size_t k = 0; k < probes.size(); ++k) fields[k].field = probes[k].name;
+
+  int tackles_forced = 0;
+  std::string abort_note;
+  const int last_round = static_cast<int>(t.rounds.size()) - 2;  // the last row is only compared against
+  try {
+    for (int r = 0; r <= last_round; ++r) {
+      const Round& round = t.rounds[static_cast<std::size_t>(r)];
+      const Round& next = t.rounds[static_cast<std::size_t>(r + 1)];
+      const int k = seg_of_round[static_cast<std::size_t>(r)];
+      const Segment* seg = k >= 0 ? &t.segments[static_cast<std::size_t>(k)] : nullptr;
+      if (t.noise && seg != nullptr && seg->rep && r == seg->first_round)
+        simulator.rng() = sim::Rng(options.noise_seed + static_cast<std::uint64_t>(*seg->rep), sim::StreamId::Physics);
+
+      for (const TrainerCommand& c : round.trainer) apply_trainer(simulator, c);
+      for (std::size_t i = 0; i < t.players.size(); ++i) {
+        for (const sim::Command& c : round.commands[i]) {
+          if (c.type == sim::CommandType::Tackle && next.state && next.state->players[i]) {
+            // TACKLE in the next show means the success draw was made: TACKLE alone is a success,
+            // TACKLE|TACKLE_FAULT a failed draw. TACKLE_FAULT alone is a certain failure (no draw).
+            const std::uint32_t bits = next.state->players[i]->state;
+            if (bits & sim::TACKLE) {
+              simulator.force_next_tackle_outcome((bits & sim::TACKLE_FAULT) == 0);
+              ++tackles_forced;
+            }
+          }
+          simulator.execute(t.players[i].slot, c);
+        }
+      }
+      simulator.step();
+
+      // read_trace guarantees that the segments cover rounds 0 .. last_round.
+      SegmentResult& row = t.noise ? exact : rows[static_cast<std::size_t>(k)];
+      comparer.compare(row, r + 1, simulator, *next.state);
+
+      if (t.noise && seg != nullptr && seg->rep) {
+        for (std::size_t p = 0; p < probes.size(); ++p) {
+          const Probe& pr = probes[p];
+          const int target = pr.offset < 0 ? seg->result_round : seg->first_round + pr.offset;
+          if (target != r + 1 || target > seg->result_round) continue;
+          bool ok = false;
+          const RecordedState& rec = pr.offset < 0 ? seg->final_state : *next.state;
+          const double v = probe_value(pr, rec, ok);
+          if (!ok) continue;
+          fields[p].recorded.push_back(v);
+          fields[p].simulated.push_back(probe_value(pr, t, simulator.world()));
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    abort_note = std::string("replay aborted: ") + e.what();
+  }
+
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    SegmentResult& row = rows[k];
+    Comparer::finish(row, options.tolerance);
+    if (t.see_recorded) row.note = "see messages not compared (later issue)";
+    if (old_protocol) row.note += std::string(row.note.empty() ? "" : "; ") + "pre-v18 player started without synch_see";
+  }
+  Comparer::finish(exact, options.tolerance);
+  if (tackles_forced > 0) out.note = std::to_string(tackles_forced) + " tackle outcomes taken from the recording";
+  if (!abort_note.empty()) {
+    out.note = abort_note;
+    for (SegmentResult& row : rows) {
+      row.pass = false;
+      if (row.note.empty()) row.note = "not replayed to the end";
+    }
+    exact.pass = false;
+  }
+  if (t.noise) {
+    for (NoiseFieldResult& f : fields) {
+      f.ks = ks_two_sample(f.recorded, f.simulated, options.alpha);
+      f.pass = !f.ks.reject && f.ks.n > 0 && abort_note.empty();
+    }
+    out.noise_fields = std::move(fields);
+  } else {
+    out.segments = std::move(rows);
+  }
+  return out;
+}
+
+std::vector<std::string> trace_files(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw TraceError(path, 0, "no such file or directory");
+  if (!fs::is_directory(st)) return {path};
+  std::vector<std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(path, ec)) {
+    if (e.is_regular_file() && e.path().extension() == ".jsonl") files.push_back(e.path().string());
+  }
+  if (ec) throw TraceError(path, 0, "cannot list: " + ec.message());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw TraceError(path, 0, "no .jsonl traces in this directory");
+  return files;
+}
+
+// --- reporting ------------------------------------------------------------------
+
+namespace {
+
+std::string err_text(double v) {
+  if (v == 0.0) return "0";
+  if (std::isinf(v)) return "inf";
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%.1e", v);
+  return buf;
+}
+
+std::string field_error_text(const FieldError& f) {
+  if (!f.set()) return "";
+  std::string s = "r" + std::to_string(f.round) + " " + f.field + " sim=" + f.sim + " rec=" + f.rec;
+  if (f.error > 0.0) s += " (err " + err_text(f.error) + ")";
+  return s;
+}
+
+std::string worst_text(const SegmentResult& s) {
+  if (s.worst.set()) return s.worst.field + " " + err_text(s.worst.error) + " @r" + std::to_string(s.worst.round);
+  if (s.first.set()) return s.first.field + " @r" + std::to_string(s.first.round);
+  return "";
+}
+
+struct Table {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> details;  // printed under the row of the same index (may be empty)
+
+  void print(std::ostream& out) const {
+    std::vector<std::size_t> width;
+    for (const auto& r : rows)
+      for (std::size_t c = 0; c < r.size(); ++c) {
+        if (width.size() <= c) width.push_back(0);
+        width[c] = std::max(width[c], r[c].size());
+      }
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::string line;
+      for (std::size_t c = 0; c < rows[i].size(); ++c) {
+        std::string cell = rows[i][c];
+        if (c + 1 < rows[i].size()) cell.resize(width[c], ' ');
+        line += cell;
+        if (c + 1 < rows[i].size()) line += "  ";
+      }
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      out << line << '\n';
+      if (i < details.size() && !details[i].empty()) out << details[i];
+    }
+  }
+};
+
+std::vector<std::string> segment_cells(const std::string& scenario, const SegmentResult& s, bool exact_only) {
+  auto cont = [&](double v) { return exact_only ? std::string("-") : err_text(v); };
+  std::string worst = worst_text(s);
+  if (!s.note.empty()) worst += worst.empty() ? s.note : "; " + s.note;
+  return {scenario,
+          s.segment,
+          std::to_string(s.cycles),
+          cont(s.pos),
+          cont(s.vel),
+          cont(s.angle),
+          err_text(s.stamina),
+          err_text(s.effort),
+          err_text(s.recovery),
+          err_text(s.capacity),
+          std::to_string(s.mode_mismatches),
+          std::to_string(s.state_mismatches),
+          s.pass ? "PASS" : "FAIL",
+          worst};
+}
+
+nlohmann::json field_error_json(const FieldError& f) {
+  if (!f.set()) return nullptr;
+  return {{"field", f.field}, {"round", f.round}, {"sim", f.sim}, {"rec", f.rec}, {"error", f.error}};
+}
+
+nlohmann::json segment_json(const SegmentResult& s, bool exact_only) {
+  nlohmann::json j = {{"segment", s.segment},
+                      {"cycles", s.cycles},
+                      {"stamina_err", s.stamina},
+                      {"effort_err", s.effort},
+                      {"recovery_err", s.recovery},
+                      {"capacity_err", s.capacity},
+                      {"mode_mismatches", s.mode_mismatches},
+                      {"state_mismatches", s.state_mismatches},
+                      {"pass", s.pass},
+                      {"worst", field_error_json(s.worst)},
+                      {"first", field_error_json(s.first)},
+                      {"note", s.note}};
+  if (!exact_only) {  // an infinite error (NaN in the simulation) is written as null
+    j["pos_err"] = s.pos;
+    j["vel_err"] = s.vel;
+    j["angle_err"] = s.angle;
+  }
+  return j;
+}
+
+}  // namespace
+
+void print_table(std::ostream& out, const std::vector<FileResult>& results, bool failures_only) {
+  Table det;
+  det.rows.push_back({"scenario", "segment", "cycles", "pos", "vel", "angle", "stamina", "effort", "recovery",
+                      "capacity", "mode", "state", "result", "worst / note"});
+  det.details.push_back("");
+  Table ks;
+  ks.rows.push_back({"scenario", "field", "n", "m", "D", "D_crit", "p", "result"});
+  int seg_pass = 0, seg_fail = 0, ks_pass = 0, ks_fail = 0;
+  for (const FileResult& f : results) {
+    auto add = [&](const SegmentResult& s, bool exact_only) {
+      (s.pass ? seg_pass : seg_fail)++;
+      if (failures_only && s.pass) return;
+      det.rows.push_back(segment_cells(f.scenario, s, exact_only));
+      std::string detail;
+      if (!s.pass && s.first.set()) detail = "    first divergence: " + field_error_text(s.first) + "\n";
+      if (!s.pass && s.worst.set() && s.worst.round != s.first.round)
+        detail += "    worst:            " + field_error_text(s.worst) + "\n";
+      det.details.push_back(detail);
+    };
+    for (const SegmentResult& s : f.segments) add(s, false);
+    if (f.noise) add(f.noise_deterministic, true);
+    for (const NoiseFieldResult& n : f.noise_fields) {
+      (n.pass ? ks_pass : ks_fail)++;
+      if (failures_only && n.pass) continue;
+      char d[24], c[24], p[24];
+      std::snprintf(d, sizeof d, "%.4f", n.ks.d);
+      std::snprintf(c, sizeof c, "%.4f", n.ks.critical_d);
+      std::snprintf(p, sizeof p, "%.3g", n.ks.p_value);
+      ks.rows.push_back({f.scenario, n.field, std::to_string(n.ks.n), std::to_string(n.ks.m), d, c, p,
+                         n.pass ? "PASS" : "FAIL"});
+    }
+  }
+  for (const FileResult& f : results) {
+    for (const std::string& w : f.warnings) out << "warning: " << f.path << ": " << w << '\n';
+    if (!f.note.empty()) out << "note: " << f.path << ": " << f.note << '\n';
+  }
+  det.print(out);
+  if (ks.rows.size() > 1) {
+    out << '\n';
+    ks.print(out);
+  }
+  out << '\n'
+      << "conform: " << results.size() << " traces; " << seg_pass + seg_fail << " rows: " << seg_pass << " PASS, "
+      << seg_fail << " FAIL";
+  if (ks_pass + ks_fail > 0) out << "; " << ks_pass + ks_fail << " KS fields: " << ks_pass << " PASS, " << ks_fail << " FAIL";
+  out << '\n';
+}
+
+nlohmann::json results_json(const std::vector<FileResult>& results) {
+  nlohmann::json files = nlohmann::json::array();
+  bool all = true;
+  for (const FileResult& f : results) {
+    nlohmann::json segs = nlohmann::json::array();
+    for (const SegmentResult& s : f.segments) segs.push_back(segment_json(s, false));
+    nlohmann::json noise = nlohmann::json::array();
+    for (const NoiseFieldResult& n : f.noise_fields) {
+      noise.push_back({{"field", n.field},
+                       {"n", n.ks.n},
+                       {"m", n.ks.m},
+                       {"d", n.ks.d},
+                       {"critical_d", n.ks.critical_d},
+                       {"p_value", n.ks.p_value},
+                       {"pass", n.pass}});
+    }
+    nlohmann::json j = {{"path", f.path},         {"scenario", f.scenario}, {"noise", f.noise},
+                        {"pass", f.pass()},       {"warnings", f.warnings}, {"note", f.note},
+                        {"segments", segs},       {"ks_fields", noise}};
+    if (f.noise) j["exact"] = segment_json(f.noise_deterministic, true);
+    all = all && f.pass();
+    files.push_back(std::move(j));
+  }
+  return {{"pass", all}, {"files", files}};
+}
+
+int run_conform(const std::vector<std::string>& paths, const Options& options, bool json, bool failures_only,
+                std::ostream& out, std::ostream& err) {
+  int rc = kExitOk;
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    try {
+      const std::vector<std::string> found = trace_files(p);
+      files.insert(files.end(), found.begin(), found.end());
+    } catch (const TraceError& e) {
+      err << "pitch conform: " << e.what() << '\n';
+      rc = kExitBadInput;
+    }
+  }
+  std::vector<FileResult> results;
+  for (const std::string& f : files) {
+    try {
+      const Trace trace = read_trace(f);
+      results.push_back(replay_trace(trace, options));
+    } catch (const TraceError& e) {
+      err << "pitch conform: " << e.what() << '\n';
+      rc = kExitBadInput;
+    }
+  }
+  if (rc == kExitOk) {
+    for (const FileResult& r : results)
+      if (!r.pass()) rc = kExitFail;
+  }
+  if (json) {
+    nlohmann::json j = results_json(results);
+    j["exit_code"] = rc;
+    out << j.dump(1) << '\n';
+  } else if (!results.empty()) {
+    print_table(out, results, failures_only);
+  }
+  return rc;
+}
+
+}  // namespace pitch::conform
