@@ -14,15 +14,20 @@ namespace sim::referee {
 
 Core::Core(Stadium& stadium) : stadium_(stadium) {
   // rcss registration order (Stadium::Stadium); the order decides which referee acts first.
-  components_.push_back(std::make_unique<TimeRef>(*this));
-  components_.push_back(std::make_unique<BallStuckRef>(*this));
-  components_.push_back(std::make_unique<OffsideRef>(*this));
-  components_.push_back(std::make_unique<FreeKickRef>(*this));
-  components_.push_back(std::make_unique<TouchRef>(*this));
-  components_.push_back(std::make_unique<CatchRef>(*this));
-  components_.push_back(std::make_unique<FoulRef>(*this));
-  components_.push_back(std::make_unique<IllegalDefenseRef>(*this));
-  components_.push_back(std::make_unique<PenaltyRef>(*this));
+  auto add = [this](auto component) {
+    auto* raw = component.get();
+    components_.push_back(std::move(component));
+    return raw;
+  };
+  time_ = add(std::make_unique<TimeRef>(*this));
+  add(std::make_unique<BallStuckRef>(*this));
+  offside_ = add(std::make_unique<OffsideRef>(*this));
+  free_kick_ = add(std::make_unique<FreeKickRef>(*this));
+  touch_ = add(std::make_unique<TouchRef>(*this));
+  add(std::make_unique<CatchRef>(*this));
+  add(std::make_unique<FoulRef>(*this));
+  add(std::make_unique<IllegalDefenseRef>(*this));
+  penalty_ = add(std::make_unique<PenaltyRef>(*this));
 }
 
 Core::~Core() = default;

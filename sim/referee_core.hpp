@@ -16,6 +16,15 @@
 namespace sim::referee {
 
 class Core;
+class TimeRef;
+class BallStuckRef;
+class OffsideRef;
+class FreeKickRef;
+class TouchRef;
+class CatchRef;
+class FoulRef;
+class IllegalDefenseRef;
+class PenaltyRef;
 
 /// One rcss referee: every hook defaults to "ignore".
 class Component {
@@ -58,6 +67,12 @@ class Core {
   void ball_punched(int slot);
 
   // --- access ---------------------------------------------------------------
+  /// The individual referees (for inspection by tests and tools).
+  const TimeRef& time_ref() const { return *time_; }
+  const OffsideRef& offside_ref() const { return *offside_; }
+  const FreeKickRef& free_kick_ref() const { return *free_kick_; }
+  const TouchRef& touch_ref() const { return *touch_; }
+  const PenaltyRef& penalty_ref() const { return *penalty_; }
   World& world() { return stadium_.world(); }
   const ServerParams& sp() const { return stadium_.params().server; }
   const PlayerParams& pp() const { return stadium_.params().player; }
@@ -136,6 +151,11 @@ class Core {
   Side penalty_winner_ = Side::Neutral;
   std::vector<Substitution> substitutions_;
   std::vector<std::unique_ptr<Component>> components_;
+  TimeRef* time_ = nullptr;
+  OffsideRef* offside_ = nullptr;
+  FreeKickRef* free_kick_ = nullptr;
+  TouchRef* touch_ = nullptr;
+  PenaltyRef* penalty_ = nullptr;
 };
 
 }  // namespace sim::referee
