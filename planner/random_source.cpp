@@ -1,0 +1,13 @@
+#include "planner/random_source.hpp"
+
+namespace planner {
+
+std::uint64_t SplitMix64Source::next() {
+  // SplitMix64 (Steele, Lea, Flood 2014): a Weyl sequence passed through a mixer.
+  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace planner
