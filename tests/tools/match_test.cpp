@@ -1,0 +1,201 @@
+// The match runner: determinism of the game log, log naming, bad input, and the pitch
+// binary's exit codes end to end.
+#include "tools/lib/match.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+#include "tools/lib/bench.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh directory for one test's files.
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("pitch_match_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A short match: two halves of 150 cycles, no extra time, no shoot-out.
+pitch::MatchConfig short_match(std::uint64_t seed, const fs::path& log) {
+  pitch::MatchConfig c;
+  c.seed = seed;
+  c.log_path = log.string();
+  c.overrides = {"server::half_time=15", "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"};
+  return c;
+}
+
+TEST(Match, SameSeedWritesTheSameBytes) {
+  const fs::path dir = temp_dir("determinism");
+  const auto a = pitch::run_match(short_match(7, dir / "a.rcg"));
+  const auto b = pitch::run_match(short_match(7, dir / "b.rcg"));
+  const auto c = pitch::run_match(short_match(8, dir / "c.rcg"));
+  EXPECT_EQ(a.cycles, 300);
+  EXPECT_EQ(a.log_path, (dir / "a.rcg").string());
+  const std::string la = read_file(dir / "a.rcg");
+  ASSERT_GT(la.size(), 100000u);
+  EXPECT_EQ(la, read_file(dir / "b.rcg"));
+  // Another seed draws other player types and other noise: another log.
+  EXPECT_NE(la, read_file(dir / "c.rcg"));
+  EXPECT_FALSE(fs::exists(dir / "incomplete-a.rcg"));
+}
+
+TEST(Match, LogHasTheRcssShape) {
+  const fs::path dir = temp_dir("shape");
+  const auto r = pitch::run_match(short_match(3, dir / "m.rcg"));
+  std::istringstream in(read_file(dir / "m.rcg"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "ULG6");
+  int shows = 0;
+  std::string first_show, last;
+  while (std::getline(in, line)) {
+    if (line.rfind("(show ", 0) == 0) {
+      if (shows++ == 0) first_show = line;
+    }
+    last = line;
+  }
+  // The first logged step is t = 1 (the kick-off happens in before_kick_off), and the
+  // last step of a half (t = 150) is never logged (spec §7.2).
+  EXPECT_EQ(first_show.rfind("(show 1 ", 0), 0u);
+  EXPECT_GE(shows, 299);
+  EXPECT_EQ(last.rfind("(team 300 chaser chaser", 0), 0u) << last;
+  // Plus kick_off_wait (100) steps in before_kick_off before each half, and any stoppages.
+  EXPECT_GE(r.steps, 300 + 2 * 100);
+}
+
+TEST(Match, DatedLogNameFollowsRcss) {
+  const fs::path dir = temp_dir("dated");
+  pitch::MatchConfig c = short_match(5, "");
+  c.overrides.push_back("server::game_log_dir=" + dir.string());
+  const auto r = pitch::run_match(c);
+  const std::string name = fs::path(r.log_path).filename().string();
+  EXPECT_TRUE(std::regex_match(name, std::regex(R"(\d{14}-chaser_\d+-vs-chaser_\d+\.rcg)"))) << name;
+  EXPECT_TRUE(fs::exists(r.log_path));
+  EXPECT_FALSE(fs::exists(dir / "incomplete-match.rcg"));
+}
+
+TEST(Match, BadInputIsAMatchInputError) {
+  const fs::path dir = temp_dir("bad");
+  pitch::MatchConfig c = short_match(1, dir / "x.rcg");
+  c.left_team = "nobody";
+  EXPECT_THROW(pitch::run_match(c), pitch::MatchInputError);
+  c = short_match(1, dir / "x.rcg");
+  c.overrides.push_back("server::no_such_param=1");
+  try {
+    pitch::run_match(c);
+    FAIL() << "no error";
+  } catch (const pitch::MatchInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("server::no_such_param"), std::string::npos) << e.what();
+  }
+  c = short_match(1, dir / "no_such_dir" / "x.rcg");
+  EXPECT_THROW(pitch::run_match(c), pitch::MatchInputError);
+  c = short_match(1, dir / "x.rcg");
+  c.config_dir = (dir / "no_configs_here").string();
+  EXPECT_THROW(pitch::run_match(c), pitch::MatchInputError);
+}
+
+TEST(Match, FindsTheRepositoryConfigs) {
+  const fs::path dir = pitch::resolve_config_dir("");
+  EXPECT_TRUE(fs::exists(dir / "server.conf")) << dir;
+}
+
+TEST(Match, ResultLineSaysEverything) {
+  pitch::MatchResult r;
+  r.teams = {"a", "b"};
+  r.score = {2, 2};
+  r.pen_score = {4, 3};
+  r.penalties = true;
+  r.seed = 9;
+  r.cycles = 8000;
+  r.wall_seconds = 1.234;
+  r.log_path = "x.rcg";
+  EXPECT_EQ(pitch::format_result_line(r),
+            "a 2 - 2 b (penalties 4 - 3)  seed 9  cycles 8000  wall 1.23 s  log x.rcg");
+}
+
+TEST(Bench, SignatureIsStableRunToRun) {
+  const pitch::BenchResult a = pitch::run_bench();
+  const pitch::BenchResult b = pitch::run_bench();
+  ASSERT_EQ(a.matches.size(), 3u);
+  EXPECT_EQ(a.signature, b.signature);
+  for (std::size_t i = 0; i < a.matches.size(); ++i) {
+    EXPECT_EQ(a.matches[i].signature, b.matches[i].signature);
+    EXPECT_EQ(a.matches[i].result.cycles, 600);
+  }
+  EXPECT_NE(a.matches[0].signature, a.matches[1].signature);
+}
+
+// --- the pitch binary ---------------------------------------------------------------------
+
+// build/tests/test_tools → build/tools/pitch.
+fs::path pitch_binary() {
+  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "tools" / "pitch";
+}
+
+int run_pitch(const std::string& args, const fs::path& out) {
+  const std::string cmd = pitch_binary().string() + " " + args + " >" + out.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class PitchBinary : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(pitch_binary())) << pitch_binary() << " is missing: build the pitch_bin target";
+    dir = temp_dir("binary");
+  }
+  fs::path dir;
+};
+
+TEST_F(PitchBinary, PlaysAMatchAndPrintsOneLine) {
+  const fs::path out = dir / "out.txt";
+  EXPECT_EQ(run_pitch("match --seed 2 --log " + (dir / "m.rcg").string() +
+                          " server::half_time=5 --server::nr_extra_halfs=0 --server::penalty_shoot_outs=false",
+                      out),
+            0);
+  const std::string text = read_file(out);
+  EXPECT_TRUE(std::regex_match(text, std::regex(R"(chaser \d+ - \d+ chaser  seed 2  cycles 100  wall [0-9.]+ s  log .*m\.rcg\n)")))
+      << text;
+}
+
+TEST_F(PitchBinary, UnknownTeamExitsWithTwo) {
+  const fs::path out = dir / "out.txt";
+  EXPECT_EQ(run_pitch("match --left nobody", out), 2);
+  EXPECT_NE(read_file(out).find("unknown team 'nobody'"), std::string::npos) << read_file(out);
+}
+
+TEST_F(PitchBinary, BadParameterExitsWithTwo) {
+  const fs::path out = dir / "out.txt";
+  EXPECT_EQ(run_pitch("match server::half_time=soon", out), 2);
+  EXPECT_NE(read_file(out).find("server::half_time"), std::string::npos) << read_file(out);
+  EXPECT_EQ(run_pitch("match --server::no_such_param=3", out), 2);
+  EXPECT_NE(read_file(out).find("server::no_such_param"), std::string::npos) << read_file(out);
+  EXPECT_EQ(run_pitch("match stray", out), 2);
+}
+
+TEST_F(PitchBinary, UnwritableLogExitsWithTwo) {
+  const fs::path out = dir / "out.txt";
+  EXPECT_EQ(run_pitch("match --log " + (dir / "missing" / "x.rcg").string(), out), 2);
+  EXPECT_NE(read_file(out).find("cannot write the game log"), std::string::npos) << read_file(out);
+}
+
+}  // namespace

@@ -1,0 +1,76 @@
+// `pitch match`: plays one match and prints one result line.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "tools/lib/commands.hpp"
+#include "tools/lib/match.hpp"
+
+namespace pitch {
+namespace {
+
+bool is_param_key(const std::string& s) {
+  return s.rfind("server::", 0) == 0 || s.rfind("player::", 0) == 0;
+}
+
+// The rcss-style parameter overrides among the arguments CLI11 did not recognise:
+// server::name=value, --server::name=value, -server::name=value, or the key and the
+// value as two arguments. Anything else is an error.
+std::vector<std::string> collect_overrides(const std::vector<std::string>& extras) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    std::string arg = extras[i];
+    std::size_t dashes = 0;
+    while (dashes < arg.size() && dashes < 2 && arg[dashes] == '-') ++dashes;
+    arg.erase(0, dashes);
+    if (!is_param_key(arg)) throw CLI::ValidationError("unexpected argument '" + extras[i] + "'");
+    if (arg.find('=') == std::string::npos) {
+      if (i + 1 >= extras.size()) throw CLI::ValidationError("parameter '" + extras[i] + "' has no value");
+      arg += "=" + extras[++i];
+    }
+    out.push_back(arg);
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_match_command(CLI::App& app) {
+  auto config = std::make_shared<MatchConfig>();
+  CLI::App* cmd = app.add_subcommand(
+      "match", "Play one match in process and write its rcg game log.\n"
+               "Parameters are overridden as rcssserver allows: server::half_time=30 or --server::half_time=30.");
+  cmd->add_option("--left", config->left_team, "left team")->capture_default_str();
+  cmd->add_option("--right", config->right_team, "right team")->capture_default_str();
+  cmd->add_option("--seed", config->seed, "match seed (physics noise, player types, referee draws)")
+      ->capture_default_str();
+  cmd->add_option("--log", config->log_path,
+                  "write the game log to this file (default: rcssserver's dated name in server::game_log_dir)");
+  cmd->add_option("--config-dir", config->config_dir,
+                  "directory holding server.conf and player.conf (default: configs/ of the repository)");
+  cmd->allow_extras();
+  cmd->callback([cmd, config] {
+    try {
+      config->overrides = collect_overrides(cmd->remaining());
+    } catch (const CLI::ValidationError& e) {
+      std::cerr << "pitch match: " << e.what() << " (expected server::name=value or player::name=value)\n";
+      throw CLI::RuntimeError(kExitBadInput);
+    }
+    try {
+      const MatchResult result = run_match(*config);
+      std::cout << format_result_line(result) << std::endl;
+    } catch (const MatchInputError& e) {
+      std::cerr << "pitch match: " << e.what() << "\n";
+      throw CLI::RuntimeError(kExitBadInput);
+    } catch (const std::exception& e) {
+      std::cerr << "pitch match: failed: " << e.what() << "\n";
+      throw CLI::RuntimeError(kExitFail);
+    }
+  });
+}
+
+}  // namespace pitch
