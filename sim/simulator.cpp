@@ -47,7 +47,7 @@ Simulator::Simulator(const Params& params, std::vector<PlayerType> types, std::u
 
 Simulator::~Simulator() = default;
 
-void Simulator::connect(Side side, int unum, bool goalie) {
+void Simulator::connect(Side side, int unum, bool goalie, int version) {
   if (unum < 1 || unum > kTeamSize) throw std::invalid_argument("connect: unum out of range");
   finish_previous_step();
   Player& p = world_.player(side, unum);
@@ -61,7 +61,7 @@ void Simulator::connect(Side side, int unum, bool goalie) {
   p.body_pending = 0.0;
   p.neck = p.neck_pending = 0.0;
   p.state = STAND | (goalie ? GOALIE : 0u);
-  p.synch_see = true;  // v18+ clients start in synch-see mode
+  p.synch_see = version >= 18;  // v18+ clients start in synch-see mode
   p.view_width = ViewWidth::Normal;
   p.view_high = true;
   recover(p);

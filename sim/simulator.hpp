@@ -47,7 +47,8 @@ class Simulator {
 
   // --- set-up -------------------------------------------------------------
   /// Connects (enables) a player as rcss does at (init): parking position, recoverAll.
-  void connect(Side side, int unum, bool goalie = false);
+  /// `version` is the client protocol version: v18+ clients start in synch-see mode.
+  void connect(Side side, int unum, bool goalie = false, int version = 19);
   void set_team_name(Side side, std::string name);
   /// Sets a connected player's type (before kick-off) and resets its stamina.
   void set_player_type(int slot, int type);
@@ -81,8 +82,9 @@ class Simulator {
   /// Stadium::ballCaught after a successful catch (spec §4.7).
   void ball_caught(int slot);
 
-  /// Makes the next tackle success draw come out as `success` instead of drawing
-  /// (for replaying recorded runs, where the server's own draw is known).
+  /// Makes the next tackle's success draw come out as `success` instead of drawing
+  /// (for replaying recorded runs, where the server's own draw is known). It applies to the
+  /// next tackle command only and is dropped if that tackle never reaches the draw.
   void force_next_tackle_outcome(bool success) { forced_tackle_ = success; }
   /// Messages said in the last cycle, in execution order (heard next cycle).
   struct Said {

@@ -9,6 +9,9 @@ namespace sim {
 
 void Simulator::do_tackle(Player& p, const Command& c) {
   if (p.command_done) return;
+  // A forced outcome applies to this tackle only, whether or not it reaches the draw.
+  const std::optional<bool> forced = forced_tackle_;
+  forced_tackle_.reset();
   const ServerParams& sp = params_.server;
   const int slot = slot_of(p.side, p.unum);
   p.command_done = true;
@@ -41,9 +44,8 @@ void Simulator::do_tackle(Player& p, const Command& c) {
     return;
   }
   bool success;
-  if (forced_tackle_) {
-    success = *forced_tackle_;
-    forced_tackle_.reset();
+  if (forced) {
+    success = *forced;
   } else {
     success = rng_.bernoulli(1.0 - fail);
   }

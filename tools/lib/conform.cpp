@@ -304,12 +304,9 @@ FileResult replay_trace(const Trace& t, const Options& options) {
   if (!named[1]) simulator.set_team_name(sim::Side::Right, "Right");
   bool old_protocol = false;
   for (const TracePlayer& p : t.players) {
-    simulator.connect(p.side, p.unum, p.goalie);
     // Clients before v18 do not start in synch-see mode (spec §4.9).
-    if (p.version < 18) {
-      simulator.world().players[static_cast<std::size_t>(p.slot)].synch_see = false;
-      old_protocol = true;
-    }
+    simulator.connect(p.side, p.unum, p.goalie, p.version);
+    if (p.version < 18) old_protocol = true;
   }
 
   // The segment that owns each round's commands; its row collects the comparison of row r+1.
