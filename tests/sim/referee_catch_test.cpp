@@ -133,6 +133,20 @@ TEST_F(RefereeCatch, HeldBallCarriedOutOfTheAreaIsACatchFault) {
   EXPECT_EQ(w().ball_holder, -1);
 }
 
+TEST_F(RefereeCatch, GoalieCarryingTheBallIntoItsOwnGoalConcedes) {
+  // A held ball counts as a goal only against the holder's own team (spec §7.5).
+  ball(-51.5, 0.0);
+  sim->trainer_move_player(g, {-51.1, 0.0}, 180.0, sim::Vec2{0.0, 0.0});
+  sim->ball_caught(g);
+  ASSERT_EQ(w().ball_holder, g);
+  step();  // the ball is put in front of the goalie: (-51.485, 0)
+  take();
+  place(g, -53.0, 0.0);
+  step();
+  EXPECT_EQ(w().mode, PlayMode::AfterGoal_Right);
+  EXPECT_EQ(texts(), std::vector<std::string>{"goal_r_1"});
+}
+
 TEST_F(RefereeCatch, NoCatchRulingsInTheShootout) {
   mode(PlayMode::PenaltyTaken_Left);
   ball(-30.0, 5.0);
