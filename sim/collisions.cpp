@@ -61,10 +61,11 @@ void Simulator::collisions() {
     accum.fill(Vec2{});
     counts.fill(0);
 
-    // Ball–player.
-    if (world_.ball_holder < 0) {
+    // Ball–player: every enabled player but the goalie holding the ball.
+    {
       for (int k = 0; k < n; ++k) {
         const int slot = slots[static_cast<std::size_t>(k)];
+        if (slot == world_.ball_holder) continue;
         Player& p = world_.players[static_cast<std::size_t>(slot)];
         const double size = sizes[static_cast<std::size_t>(k)];
         const double reach = sp.ball_size + size;

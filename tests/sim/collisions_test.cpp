@@ -46,3 +46,22 @@ TEST_F(CollisionTest, FlagsAreClearedAfterTheStepIsRead) {
 
 }  // namespace
 }  // namespace sim::testing
+
+namespace sim::testing {
+namespace {
+
+TEST_F(CollisionTest, OnlyTheHolderIgnoresAHeldBall) {
+  sim().connect(Side::Left, 2, true);
+  sim().trainer_change_mode(PlayMode::FreeKick_Left);
+  place(1, {-45.0, 0.0}, 0.0);
+  sim().trainer_move_ball({-44.615, 0.0}, {0.0, 0.0});
+  world().ball_holder = 1;
+  place(0, {-44.5, 0.0}, 180.0);  // overlaps the held ball
+  EXPECT_TRUE(player(0).state & BALL_COLLIDE);
+  EXPECT_FALSE(player(1).state & BALL_COLLIDE);
+  EXPECT_NEAR((player(0).pos - ball().pos).r(), 0.385 + kEps, 1e-12);
+  EXPECT_EQ(ball().pos, Vec2(-44.615, 0.0));  // outside play_on the ball stays put
+}
+
+}  // namespace
+}  // namespace sim::testing
