@@ -7,12 +7,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include "sim/rcg_reader.hpp"
 #include "tools/lib/bench.hpp"
 
 namespace {
@@ -26,13 +29,22 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-// A fresh directory for one test's files.
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("pitch_match_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh directory for one test's files, removed afterwards. The name carries the
+// process id: ctest runs tests of this binary in parallel processes.
+struct TempDir {
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("pitch_match_test_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  fs::path operator/(const std::string& leaf) const { return path / leaf; }
+  std::string string() const { return path.string(); }
+  fs::path path;
+};
 
 // A short match: two halves of 150 cycles, no extra time, no shoot-out.
 pitch::MatchConfig short_match(std::uint64_t seed, const fs::path& log) {
@@ -44,7 +56,7 @@ pitch::MatchConfig short_match(std::uint64_t seed, const fs::path& log) {
 }
 
 TEST(Match, SameSeedWritesTheSameBytes) {
-  const fs::path dir = temp_dir("determinism");
+  const TempDir dir("determinism");
   const auto a = pitch::run_match(short_match(7, dir / "a.rcg"));
   const auto b = pitch::run_match(short_match(7, dir / "b.rcg"));
   const auto c = pitch::run_match(short_match(8, dir / "c.rcg"));
@@ -59,7 +71,7 @@ TEST(Match, SameSeedWritesTheSameBytes) {
 }
 
 TEST(Match, LogHasTheRcssShape) {
-  const fs::path dir = temp_dir("shape");
+  const TempDir dir("shape");
   const auto r = pitch::run_match(short_match(3, dir / "m.rcg"));
   std::istringstream in(read_file(dir / "m.rcg"));
   std::string line;
@@ -82,8 +94,32 @@ TEST(Match, LogHasTheRcssShape) {
   EXPECT_GE(r.steps, 300 + 2 * 100);
 }
 
+TEST(Match, LogReadsBackAsThePlayedMatch) {
+  const TempDir dir("readback");
+  sim::World last;
+  int logged_steps = 0;
+  const auto r = pitch::run_match(short_match(4, dir / "m.rcg"), [&](const sim::Simulator& s) {
+    if (s.world().mode != sim::PlayMode::BeforeKickOff) ++logged_steps;
+    last = s.world();
+  });
+  const sim::RcgLog log = sim::read_rcg((dir / "m.rcg").string());
+  EXPECT_EQ(log.version, 6);
+  EXPECT_EQ(log.player_types.size(), 18u);
+  // One show per step outside before_kick_off (time_over once).
+  EXPECT_EQ(static_cast<int>(log.frames.size()), logged_steps);
+  const sim::RcgFrame& f = log.frames.back();
+  EXPECT_EQ(f.time, r.cycles);
+  EXPECT_EQ(f.mode, sim::PlayMode::TimeOver);
+  EXPECT_EQ(f.score, r.score);
+  EXPECT_NEAR(f.ball_x, last.ball.pos.x, 1e-4);
+  EXPECT_NEAR(f.players[13].x, last.players[13].pos.x, 1e-4);
+  ASSERT_TRUE(log.has_result);
+  EXPECT_EQ(log.result, "(result 197001010000 chaser_" + std::to_string(r.score[0]) + "-vs-chaser_" +
+                            std::to_string(r.score[1]) + ")");
+}
+
 TEST(Match, DatedLogNameFollowsRcss) {
-  const fs::path dir = temp_dir("dated");
+  const TempDir dir("dated");
   pitch::MatchConfig c = short_match(5, "");
   c.overrides.push_back("server::game_log_dir=" + dir.string());
   const auto r = pitch::run_match(c);
@@ -94,7 +130,7 @@ TEST(Match, DatedLogNameFollowsRcss) {
 }
 
 TEST(Match, BadInputIsAMatchInputError) {
-  const fs::path dir = temp_dir("bad");
+  const TempDir dir("bad");
   pitch::MatchConfig c = short_match(1, dir / "x.rcg");
   c.left_team = "nobody";
   EXPECT_THROW(pitch::run_match(c), pitch::MatchInputError);
@@ -161,14 +197,15 @@ class PitchBinary : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fs::exists(pitch_binary())) << pitch_binary() << " is missing: build the pitch_bin target";
-    dir = temp_dir("binary");
+    dir = std::make_unique<TempDir>("binary");
   }
-  fs::path dir;
+  fs::path path(const std::string& leaf) const { return *dir / leaf; }
+  std::unique_ptr<TempDir> dir;
 };
 
 TEST_F(PitchBinary, PlaysAMatchAndPrintsOneLine) {
-  const fs::path out = dir / "out.txt";
-  EXPECT_EQ(run_pitch("match --seed 2 --log " + (dir / "m.rcg").string() +
+  const fs::path out = path("out.txt");
+  EXPECT_EQ(run_pitch("match --seed 2 --log " + path("m.rcg").string() +
                           " server::half_time=5 --server::nr_extra_halfs=0 --server::penalty_shoot_outs=false",
                       out),
             0);
@@ -178,13 +215,13 @@ TEST_F(PitchBinary, PlaysAMatchAndPrintsOneLine) {
 }
 
 TEST_F(PitchBinary, UnknownTeamExitsWithTwo) {
-  const fs::path out = dir / "out.txt";
+  const fs::path out = path("out.txt");
   EXPECT_EQ(run_pitch("match --left nobody", out), 2);
   EXPECT_NE(read_file(out).find("unknown team 'nobody'"), std::string::npos) << read_file(out);
 }
 
 TEST_F(PitchBinary, BadParameterExitsWithTwo) {
-  const fs::path out = dir / "out.txt";
+  const fs::path out = path("out.txt");
   EXPECT_EQ(run_pitch("match server::half_time=soon", out), 2);
   EXPECT_NE(read_file(out).find("server::half_time"), std::string::npos) << read_file(out);
   EXPECT_EQ(run_pitch("match --server::no_such_param=3", out), 2);
@@ -193,8 +230,8 @@ TEST_F(PitchBinary, BadParameterExitsWithTwo) {
 }
 
 TEST_F(PitchBinary, UnwritableLogExitsWithTwo) {
-  const fs::path out = dir / "out.txt";
-  EXPECT_EQ(run_pitch("match --log " + (dir / "missing" / "x.rcg").string(), out), 2);
+  const fs::path out = path("out.txt");
+  EXPECT_EQ(run_pitch("match --log " + (path("missing") / "x.rcg").string(), out), 2);
   EXPECT_NE(read_file(out).find("cannot write the game log"), std::string::npos) << read_file(out);
 }
 
