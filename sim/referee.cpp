@@ -20,6 +20,7 @@ class Referee::Adapter final : public referee::Stadium {
   void announce(std::string text) override { sim_.announce(std::move(text)); }
   void recover(Player& p) override { sim_.recover(p); }
   void set_player_type(int slot, int type) override { sim_.set_player_type(slot, type); }
+  bool types_fixed(Side side) const override { return sim_.types_fixed(side); }
 
  private:
   Simulator& sim_;

@@ -183,6 +183,7 @@ void Core::substitute(Player& p, int slot, int type) {
 
 void Core::assign_team_types(Side side) {
   if (pp().allow_mult_default_type || (sp().nr_normal_halfs == 0 && sp().nr_extra_halfs == 0)) return;
+  if (stadium_.types_fixed(side)) return;
   // The World does not record coach substitutions; a player whose type is not 0 before the
   // first kick-off can only have been substituted, so that stands in for rcss's flag.
   auto substituted_type = [](const Player& p) { return p.type != 0 ? p.type : -1; };

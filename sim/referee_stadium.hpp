@@ -30,6 +30,9 @@ class Stadium {
   virtual void recover(Player& p) = 0;
   /// Sets a player's type (setPlayerType; the referee does the rest of the substitution).
   virtual void set_player_type(int slot, int type) = 0;
+  /// True when a team's types were fixed by its configuration: the first kick-off's
+  /// automatic assignment leaves that team alone.
+  virtual bool types_fixed(Side side) const = 0;
 };
 
 }  // namespace sim::referee

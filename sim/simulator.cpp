@@ -79,6 +79,20 @@ void Simulator::set_player_type(int slot, int type) {
   recover(p);
 }
 
+void Simulator::fix_team_types(Side side, const std::array<int, kTeamSize>& types) {
+  std::vector<int> used(types_.size(), 0);
+  for (int type : types) {
+    if (type < 0 || type >= static_cast<int>(types_.size()))
+      throw std::invalid_argument("player type " + std::to_string(type) + " out of range [0, " +
+                                  std::to_string(types_.size() - 1) + "]");
+    if (type != 0 && ++used[static_cast<std::size_t>(type)] > params_.player.pt_max)
+      throw std::invalid_argument("player type " + std::to_string(type) + " used more than player::pt_max = " +
+                                  std::to_string(params_.player.pt_max) + " times");
+  }
+  for (int unum = 1; unum <= kTeamSize; ++unum) set_player_type(slot_of(side, unum), types[static_cast<std::size_t>(unum - 1)]);
+  types_fixed_[static_cast<std::size_t>(side_index(side))] = true;
+}
+
 void Simulator::announce(std::string text) {
   pending_announcements_.push_back({world_.time, std::move(text)});
 }

@@ -52,6 +52,11 @@ class Simulator {
   void set_team_name(Side side, std::string name);
   /// Sets a connected player's type (before kick-off) and resets its stamina.
   void set_player_type(int slot, int type);
+  /// Sets the types of a team's unums 1..11 from its configuration and exempts the team from
+  /// the first kick-off's automatic assignment (spec §2.4). Each non-default type may be used at
+  /// most player::pt_max times; type 0 is exempt, as with allow_mult_default_type.
+  void fix_team_types(Side side, const std::array<int, kTeamSize>& types);
+  bool types_fixed(Side side) const { return types_fixed_[static_cast<std::size_t>(side_index(side))]; }
 
   // --- commands and the step ------------------------------------------------
   /// Executes one command of player `slot` now (spec §3.2): turn/kick/tackle/catch/move act
@@ -146,6 +151,7 @@ class Simulator {
   std::vector<Said> said_;
   std::optional<bool> forced_tackle_;
   bool reset_pending_ = false;
+  std::array<bool, 2> types_fixed_{false, false};
   std::vector<int> movable_;  ///< shuffle buffer: -1 = ball, else player slot
 };
 

@@ -236,3 +236,59 @@ TEST_F(PitchBinary, UnwritableLogExitsWithTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+// Team type configuration (default all type 0; "auto" is rcssserver's kick-off assignment).
+std::array<int, 11> types_after_kick_off(const std::string& left, const std::string& right) {
+  pitch::MatchConfig c;
+  c.write_log = false;
+  c.left_types = left;
+  c.right_types = right;
+  c.overrides = {"server::half_time=1", "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"};
+  std::array<int, 11> seen{};
+  bool captured = false;
+  pitch::run_match(c, [&](const sim::Simulator& s) {
+    if (!captured && s.world().time >= 1) {
+      for (int u = 1; u <= 11; ++u) seen[static_cast<std::size_t>(u - 1)] = s.world().player(sim::Side::Left, u).type;
+      captured = true;
+    }
+  });
+  EXPECT_TRUE(captured);
+  return seen;
+}
+
+TEST(MatchTypes, DefaultIsAllTypeZero) {
+  EXPECT_EQ(types_after_kick_off("0", "0"), (std::array<int, 11>{}));
+}
+
+TEST(MatchTypes, AutoIsTheServerAssignment) {
+  // The goalie first, then unums in order: each gets the lowest type not yet used (pt_max 1).
+  EXPECT_EQ(types_after_kick_off("auto", "0"), (std::array<int, 11>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
+}
+
+TEST(MatchTypes, ExplicitListIsKept) {
+  EXPECT_EQ(types_after_kick_off("0,17,16,15,14,13,12,11,0,0,1", "auto"),
+            (std::array<int, 11>{0, 17, 16, 15, 14, 13, 12, 11, 0, 0, 1}));
+}
+
+TEST(MatchTypes, MalformedOrIllegalListsAreInputErrors) {
+  EXPECT_THROW(pitch::parse_team_types("1,2", "--left-types"), pitch::MatchInputError);
+  EXPECT_THROW(pitch::parse_team_types("x", "--left-types"), pitch::MatchInputError);
+  EXPECT_THROW(pitch::parse_team_types("1,,2,3,4,5,6,7,8,9,10", "--left-types"), pitch::MatchInputError);
+  EXPECT_FALSE(pitch::parse_team_types("auto", "--left-types").has_value());
+  pitch::MatchConfig c;
+  c.write_log = false;
+  c.left_types = "3";  // type 3 eleven times breaks pt_max = 1
+  try {
+    pitch::run_match(c);
+    ADD_FAILURE() << "no error";
+  } catch (const pitch::MatchInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--left-types '3'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pt_max"), std::string::npos) << e.what();
+  }
+  c.left_types = "18";  // only types 0..17 exist
+  EXPECT_THROW(pitch::run_match(c), pitch::MatchInputError);
+}
+
+}  // namespace

@@ -1,5 +1,8 @@
 #include "tools/lib/match.hpp"
 
+#include <algorithm>
+#include <array>
+#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -105,6 +108,29 @@ sim::Params match_params(const MatchConfig& config) {
   }
 }
 
+std::optional<std::array<int, 11>> parse_team_types(const std::string& text, const std::string& what) {
+  if (text == "auto") return std::nullopt;
+  std::vector<int> ids;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    int value = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size())
+      throw MatchInputError(what + " '" + text + "': '" + item +
+                            "' is not a type id (expected auto, one id, or 11 comma-separated ids)");
+    ids.push_back(value);
+    start = comma + 1;
+  }
+  if (ids.size() != 1 && ids.size() != 11)
+    throw MatchInputError(what + " '" + text + "': " + std::to_string(ids.size()) +
+                          " ids given (expected auto, one id, or 11 comma-separated ids)");
+  std::array<int, 11> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = ids.size() == 1 ? ids[0] : ids[i];
+  return out;
+}
+
 MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
   const auto started = std::chrono::steady_clock::now();
 
@@ -125,6 +151,16 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
   for (int t = 0; t < 2; ++t) {
     sim.set_team_name(sides[t], teams[t]->name());
     for (int unum = 1; unum <= sim::kTeamSize; ++unum) sim.connect(sides[t], unum, unum == 1);
+    const std::string& types_text = t == 0 ? config.left_types : config.right_types;
+    const auto types = parse_team_types(types_text, t == 0 ? "--left-types" : "--right-types");
+    if (types) {
+      try {
+        sim.fix_team_types(sides[t], *types);
+      } catch (const std::invalid_argument& e) {
+        throw MatchInputError(std::string(t == 0 ? "--left-types" : "--right-types") + " '" + types_text +
+                              "': " + e.what());
+      }
+    }
     for (auto& agent : teams[t]->make_squad(sides[t], config.seed)) agents_by_slot.push_back(std::move(agent));
   }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,7 +31,15 @@ struct MatchConfig {
   std::vector<std::string> overrides;   ///< "server::name=value" (or "--server::..."), applied in order
   std::string log_path;                 ///< fixed rcg path; empty: rcss naming in server::game_log_dir
   bool write_log = true;                ///< false: no game log, whatever the parameters say
+  /// Player types per team: "auto" (rcssserver's assignment at the first kick-off, spec §2.4),
+  /// one type id for all eleven ("0", the default), or eleven comma-separated ids for unums 1..11.
+  std::string left_types = "0";
+  std::string right_types = "0";
 };
+
+/// Parses a team type configuration (see MatchConfig::left_types); nullopt for "auto".
+/// Throws MatchInputError naming `what` on malformed text.
+std::optional<std::array<int, 11>> parse_team_types(const std::string& text, const std::string& what);
 
 /// How a match ended.
 struct MatchResult {

@@ -52,6 +52,11 @@ void add_match_command(CLI::App& app) {
                   "write the game log to this file (default: rcssserver's dated name in server::game_log_dir)");
   cmd->add_option("--config-dir", config->config_dir,
                   "directory holding server.conf and player.conf (default: configs/ of the repository)");
+  cmd->add_option("--left-types", config->left_types,
+                  "left player types: auto (rcssserver's assignment at kick-off), one id for all, or 11 ids a,b,...")
+      ->capture_default_str();
+  cmd->add_option("--right-types", config->right_types, "right player types, as --left-types")
+      ->capture_default_str();
   cmd->allow_extras();
   cmd->callback([cmd, config] {
     try {
