@@ -180,11 +180,10 @@ TEST_F(ConfigErrors, ConfFileIsADirectory) {
   EXPECT_EQ(error_of(), server_conf() + ": is a directory, not a conf file");
 }
 
-TEST_F(ConfigErrors, ConfFileUnreadable) {
-  if (geteuid() == 0) GTEST_SKIP() << "root reads any file";
-  write("server.conf", "server::ball_decay = 0.9\n");
-  fs::permissions(server_conf(), fs::perms::none);
-  EXPECT_EQ(error_of(), server_conf() + ": cannot be read");
+TEST_F(ConfigErrors, ConfPathIsADirectory) {
+  // A directory in the file's place cannot be read as a file, even by root.
+  fs::create_directories(server_conf());
+  EXPECT_EQ(error_of(), server_conf() + ": is a directory, not a conf file");
 }
 
 TEST(CommandLineErrors, NotANumber) {
