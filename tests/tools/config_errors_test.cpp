@@ -180,12 +180,6 @@ TEST_F(ConfigErrors, ConfFileIsADirectory) {
   EXPECT_EQ(error_of(), server_conf() + ": is a directory, not a conf file");
 }
 
-TEST_F(ConfigErrors, ConfPathIsADirectory) {
-  // A directory in the file's place cannot be read as a file, even by root.
-  fs::create_directories(server_conf());
-  EXPECT_EQ(error_of(), server_conf() + ": is a directory, not a conf file");
-}
-
 TEST(CommandLineErrors, NotANumber) {
   EXPECT_EQ(override_error("--server::ball_decay=abc"), "command line: server::ball_decay: value 'abc' is not a number");
 }
