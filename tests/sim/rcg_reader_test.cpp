@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "tests/support/test_files.hpp"
+
 namespace sim {
 namespace {
 
@@ -20,33 +22,12 @@ const std::string kData = PITCH_TEST_DATA;
 const std::string kLog600 = kData + "/rcg/helios-vs-helios-600cycles.rcg.gz";
 const std::string kLogFull = kData + "/rcg/helios-vs-helios-full.rcg.gz";
 
-// A fresh directory per test (tests run as separate processes, possibly in parallel),
-// removed when the test ends.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() / ("pitch_rcg_reader_" + std::string(info->test_suite_name()) + "_" +
-                                        info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
+// Per-test temporary directories.
+struct TempDir : pitch::testing::TempDir {
+  TempDir() : pitch::testing::TempDir("pitch_rcg_reader") {}
 };
 
-std::string read_text(const std::string& path) {
-  gzFile gz = gzopen(path.c_str(), "rb");
-  EXPECT_NE(gz, nullptr) << path;
-  std::string out;
-  char buf[1 << 16];
-  int n = 0;
-  while ((n = gzread(gz, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  gzclose(gz);
-  return out;
-}
+using pitch::testing::read_text;
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
