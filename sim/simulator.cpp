@@ -61,6 +61,7 @@ void Simulator::connect(Side side, int unum, bool goalie, int version) {
   p.body_pending = 0.0;
   p.neck = p.neck_pending = 0.0;
   p.state = STAND | (goalie ? GOALIE : 0u);
+  p.version = version;
   p.synch_see = version >= 18;  // v18+ clients start in synch-see mode
   p.view_width = ViewWidth::Normal;
   p.view_high = true;

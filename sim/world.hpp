@@ -56,6 +56,7 @@ struct Player {
   bool enabled = false;     ///< connected and on the field
   bool goalie = false;
   int type = 0;             ///< player type id
+  int version = 19;         ///< client protocol version (see message layout, v18+ synch-see)
 
   Vec2 pos, vel, accel;
   double body = 0.0;          ///< committed body angle (rad, global)
