@@ -69,7 +69,21 @@ struct Observer {
   double qstep = 0.1, qstep_l = 0.01, visible_distance = 3.0;
   double dist_noise = 0.0, focus_noise = 0.0, land_dist_noise = 0.0, land_focus_noise = 0.0;
   Lengths len{};
+  // A cheap pre-test that proves an object lies outside the view cone, so that atan2 is only
+  // computed where the exact test can go either way: the head direction as a unit vector and
+  // the cosine of half the cone widened by a margin far above the rounding of either test.
+  Vec2 head_unit;
+  double cos_limit = -2.0;  ///< -2: no pre-test (cone of 360 degrees or more)
 };
+
+/// The pre-test's margin (rad): the exact angle and the dot product differ by ~1e-15.
+constexpr double kConeMargin = 1.0e-6;
+
+/// True when the object is certainly neither in view nor close; the exact tests decide the rest.
+bool surely_unseen(const Observer& o, Vec2 rel, double d, double max_length) {
+  if (d <= o.visible_distance) return false;
+  return d >= max_length || rel.x * o.head_unit.x + rel.y * o.head_unit.y < o.cos_limit * d;
+}
 
 /// The view cone in degrees (spec §4.9): synch-see 2V/3, 4V/3, 2V; classic V/2, V, 2V.
 double view_angle_deg(const Player& p, double v) {
@@ -106,6 +120,8 @@ Observer make_observer(const Simulator& sim, const Player& self) {
   o.land_dist_noise = type.land_dist_noise_rate;
   o.land_focus_noise = type.land_focus_dist_noise_rate;
   o.len = lengths_for(type, self.version);
+  o.head_unit = Vec2::polar(1.0, self.body + self.neck);
+  if (o.half_angle + kConeMargin < kPi) o.cos_limit = std::cos(o.half_angle + kConeMargin);
   return o;
 }
 
@@ -161,6 +177,7 @@ void add_landmark(const Observer& o, Rng& rng, int id, See& out) {
   if (lm.min_version > o.version) return;
   const Vec2 rel = lm.pos - o.pos;
   const double d = length(rel);
+  if (surely_unseen(o, rel, d, o.len.flag_max)) return;
   const double a = head_dir(o, rel);
   const bool in_view = std::fabs(a) < o.half_angle && d < o.len.flag_max;
   if (!in_view && !(d <= o.visible_distance)) return;
@@ -182,6 +199,7 @@ void add_landmark(const Observer& o, Rng& rng, int id, See& out) {
 void add_ball(const Observer& o, Rng& rng, const Ball& ball, See& out) {
   const Vec2 rel = ball.pos - o.pos;
   const double d = length(rel);
+  if (surely_unseen(o, rel, d, o.len.ball_max)) return;
   const double a = head_dir(o, rel);
   const bool in_view = std::fabs(a) < o.half_angle && d < o.len.ball_max;
   if (!in_view && !(d <= o.visible_distance)) return;
@@ -216,6 +234,7 @@ int point_dir(const Observer& o, Rng& rng, const Player& other, double d) {
 void add_player(const Observer& o, Rng& rng, const Player& other, int point_to_duration, See& out) {
   const Vec2 rel = other.pos - o.pos;
   const double d = length(rel);
+  if (surely_unseen(o, rel, d, o.len.player_max)) return;
   const double a = head_dir(o, rel);
   const bool in_view = std::fabs(a) < o.half_angle && d < o.len.player_max;
   if (!in_view && !(d <= o.visible_distance)) return;

@@ -527,6 +527,36 @@ TEST_F(SeeTest, GaussianModelDrawsUnroundedDistances) {
   EXPECT_NEAR(std::sqrt(sf2 / n - mf * mf), 0.09, 0.01);
 }
 
+TEST_F(SeeTest, TheLandmarksSentAreExactlyThoseInTheConeOrClose) {
+  // Random observers everywhere, every width: a landmark is sent iff |alpha| < half (rcss's
+  // angle, computed here the slow way) and d < 125.096, or d <= 3 (the cone pre-test of
+  // build_see must never change that).
+  sim::Player& self = put(Side::Left, 1, {0, 0});
+  sim::Rng r(3, 0x51);
+  const ViewWidth widths[] = {ViewWidth::Narrow, ViewWidth::Normal, ViewWidth::Wide};
+  const double halves[] = {deg2rad(60.0) * 0.5, deg2rad(120.0) * 0.5, deg2rad(180.0) * 0.5};
+  int sent = 0;
+  for (int k = 0; k < 3000; ++k) {
+    self.pos = {r.drand(-60, 60), r.drand(-42, 42)};
+    if (k % 10 == 0) self.pos = sim::landmarks()[static_cast<std::size_t>(r.irand(55))].pos + Vec2{r.drand(-3, 3), 0};
+    self.body = r.drand(-sim::kPi, sim::kPi);
+    self.neck = deg2rad(r.drand(-90, 90));
+    self.view_width = widths[k % 3];
+    std::vector<int> want, got;
+    for (int i = 0; i < sim::kNumLandmarks; ++i) {
+      const Vec2 rel = sim::landmarks()[static_cast<std::size_t>(i)].pos - self.pos;
+      const double d = std::sqrt(rel.x * rel.x + rel.y * rel.y);
+      const double a = sim::normalize_angle(sim::normalize_angle(rel.th() - self.body) - self.neck);
+      if ((std::fabs(a) < halves[k % 3] && d < 125.09596316435179) || d <= 3.0) want.push_back(i);
+    }
+    for (const SeenObject& e : see().objects)
+      if (e.kind == SeenKind::Flag || e.kind == SeenKind::Goal) got.push_back(e.id);
+    ASSERT_EQ(got, want) << "observer " << self.pos.x << " " << self.pos.y << " width " << k % 3;
+    sent += static_cast<int>(got.size());
+  }
+  EXPECT_GT(sent, 3000 * 10);
+}
+
 TEST_F(SeeTest, SeesTheCommittedAnglesNotThePendingOnes) {
   sim::Player& self = put(Side::Left, 1, {0, 0});
   self.neck_pending = deg2rad(-90);  // a turn_neck of this cycle: visible after the next step
