@@ -207,6 +207,7 @@ std::vector<Phase> derive_phases(const Trace& t, const Received& rec, std::vecto
 struct Tally {
   int messages = 0, messages_exact = 0, messages_random_only = 0, messages_bad = 0;
   int entries = 0, entries_exact = 0, entries_random = 0, entries_bad = 0;
+  int entries_deterministic = 0, entries_deterministic_exact = 0;  ///< entries without any random part
   std::vector<std::string> failures;
   /// The random choices (an entry part kept with probability 1 - P, 0 < P < 1): how many were
   /// expected to be kept, their variance, and how many rcss and we kept.
@@ -234,19 +235,21 @@ DropRule team_rule(int version) {
   return version >= 18 ? DropRule{125.09596316435179, 125.09596316435179} : DropRule{40.0, 60.0};
 }
 
-/// Records the random choices of one entry pair in the tally.
-void count_choices(const SeenObject& rec, const SeenObject& ours, double n, int version, Tally& tally) {
-  if (rec.close || rec.kind == SeenKind::Line) return;
+/// Records the random choices of one entry pair in the tally; returns how many there were.
+int count_choices(const SeenObject& rec, const SeenObject& ours, double n, int version, Tally& tally) {
+  if (rec.close || rec.kind == SeenKind::Line) return 0;
+  const int before = tally.random_choices;
   if (rec.kind != SeenKind::Player) {
-    if (!rec.has_dist) return;  // low quality: no change terms at all
+    if (!rec.has_dist) return 0;  // low quality: no change terms at all
     const DropRule& rule = rec.kind == SeenKind::Ball ? kBallRule : kFlagRule;
     if (rule.random(n)) tally.choice(rule.p(n), rec.has_change, ours.has_change);
-    return;
+    return tally.random_choices - before;
   }
   const DropRule team = team_rule(version);
   if (team.random(n)) tally.choice(team.p(n), rec.team_known, ours.team_known);
   if (rec.team_known && ours.team_known && kUnumRule.random(n))
     tally.choice(kUnumRule.p(n), rec.unum > 0, ours.unum > 0);
+  return tally.random_choices - before;
 }
 
 
@@ -307,7 +310,10 @@ void compare_message(const std::string& recorded, const See& ours, const See& sh
     const std::string a = sim::format_see_object(rec.objects[k], style);
     const std::string b = sim::format_see_object(mine.objects[k], style);
     const double n = rec.objects[k].has_dist ? rec.objects[k].dist : shadow.objects.at(k).dist;
-    if (rec.objects[k].kind == mine.objects[k].kind) count_choices(rec.objects[k], mine.objects[k], n, style.version, tally);
+    const bool random = rec.objects[k].kind == mine.objects[k].kind &&
+                        count_choices(rec.objects[k], mine.objects[k], n, style.version, tally) > 0;
+    if (!random) ++tally.entries_deterministic;
+    if (!random && a == b) ++tally.entries_deterministic_exact;
     if (a == b) {
       ++tally.entries_exact;
       continue;
@@ -374,6 +380,8 @@ FileResult check_file(const std::string& name) {
             << y.messages_random_only << " differing only in random parts, " << y.messages_bad << " wrong; "
             << y.entries << " entries: " << y.entries_exact << " identical, " << y.entries_random
             << " another allowed random form, " << y.entries_bad << " wrong\n";
+  std::cout << "[ see      ] " << name << ": " << y.entries_deterministic << " entries without a random part, "
+            << y.entries_deterministic_exact << " of them identical\n";
   std::cout << "[ see      ] " << name << ": " << y.random_choices << " random choices (0 < P < 1): kept "
             << y.kept_rcss << " by rcss, " << y.kept_ours << " by us, " << y.kept_expected << " +- "
             << std::sqrt(y.kept_variance) << " expected\n";
@@ -399,6 +407,7 @@ TEST(SeeTrace, V19SynchSeeObserversMatchTheServer) {
   EXPECT_EQ(r.tally.entries_bad, 0);
   // Most entries carry nothing random; the rest must not all be the other form.
   EXPECT_GT(r.tally.entries_exact, r.tally.entries * 3 / 4);
+  EXPECT_EQ(r.tally.entries_deterministic_exact, r.tally.entries_deterministic);
   expect_choices_consistent(r.tally);
 }
 
@@ -410,6 +419,7 @@ TEST(SeeTrace, V17ClassicObserverEveryWidthAndQualityMatchesTheServer) {
   EXPECT_EQ(r.tally.messages_bad, 0);
   EXPECT_EQ(r.tally.entries_bad, 0);
   EXPECT_GT(r.tally.entries_exact, r.tally.entries * 3 / 4);
+  EXPECT_EQ(r.tally.entries_deterministic_exact, r.tally.entries_deterministic);
   expect_choices_consistent(r.tally);
 }
 
