@@ -203,6 +203,21 @@ TEST_F(HearCapacityTest, HearMaxAndDecay) {
   EXPECT_EQ(player(L1).hear_capacity_our, 0);
 }
 
+TEST_F(HearTest, ManyMessagesInOneCycle) {
+  // More candidates than the inline buffer holds (64): every one is delivered once, in full or short.
+  for (int i = 0; i < 70; ++i) say(L2, "m" + std::to_string(i));
+  sim().step();
+  Ear ear;
+  ear.partial = {true, true};
+  const Texts t = heard(L1, ear);
+  ASSERT_EQ(t.size(), 70u);
+  EXPECT_EQ(std::count(t.begin(), t.end(), "(hear 1 our 2)"), 69);
+  EXPECT_EQ(t[0].rfind("(hear 1 26 our 2 \"m", 0), 0u) << t[0];
+  // Without partial hearing the one full message is all there is.
+  player(L1).hear_capacity_our = 1;
+  EXPECT_EQ(heard(L1).size(), 1u);
+}
+
 // A decay above the capacity: nothing is ever heard in full.
 TEST_F(HearTest, DecayAboveMaxHearsNothing) {
   Params p = testing::quiet_params();

@@ -183,7 +183,7 @@ TEST(SenseBodyText, MalformedMessagesSayWhereAndWhat) {
   // The v17 layout read as v19: change_focus is missing where the arm starts.
   SenseBody v17;
   ASSERT_FALSE(parse_sense_body(format_sense_body(collisions_round2(), 17), v17, &error, 19));
-  EXPECT_NE(error.find("sense_body: at offset 177: expected 'change_focus', found 'arm (movable'"), std::string::npos)
+  EXPECT_NE(error.find("sense_body: at offset 177: expected 'change_focus', found 'arm (movable...'"), std::string::npos)
       << error;
   struct Bad {
     std::string text;
