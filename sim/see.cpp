@@ -353,7 +353,11 @@ ClassicSeeTries classic_see_tries(int phase) {
   }
 }
 
-int classic_see_phase(const World& world) { return world.time % 3; }
+int classic_see_phase(const World& world) {
+  // time + stoppage counts the steps (time stands still in stoppage modes, where stoppage
+  // counts them); it only jumps back when time resumes, a one-cycle glitch of the grid.
+  return (world.time + world.stoppage) % 3;
+}
 
 double quantized_see_distance(double dist, double focus_dist, double qstep) {
   const double quant_dist = std::exp(quantize(std::log(dist + kEps), qstep));

@@ -26,8 +26,8 @@ struct ClassicSeeTries {
 };
 /// The tries of a cycle whose step lies `phase` (0, 1, 2) steps into the 300 ms period.
 ClassicSeeTries classic_see_tries(int phase);
-/// The phase make_see uses for a cycle: world time mod 3. (rcss's phase also depends on the
-/// steps before the first kick-off, which pitch does not model.)
+/// The phase make_see uses for a cycle: (time + stoppage) mod 3, i.e. the steps so far. (rcss's
+/// phase also depends on the warm-up steps before round 0, which pitch does not model.)
 int classic_see_phase(const World& world);
 
 /// The see of `slot` from the current state, without touching the schedule: the view cone,

@@ -229,6 +229,10 @@ TEST_F(SeeTest, ClassicMakeSeeMakesTheTriesOfEachPartOfTheCycle) {
   EXPECT_EQ(p.see_counter, 7);
   EXPECT_TRUE(sim::make_classic_see_after_commands(*s_, 0, rng_, out));
   EXPECT_EQ(p.see_counter, 0);
+  // In a stoppage mode time stands still; the steps still advance the grid.
+  s_->world().time = 3;
+  s_->world().stoppage = 2;
+  EXPECT_EQ(sim::classic_see_phase(s_->world()), 2);
 }
 
 // --- distances --------------------------------------------------------------------------
