@@ -205,7 +205,7 @@ TEST_F(HearCapacityTest, HearMaxAndDecay) {
 
 TEST_F(HearTest, ManyMessagesInOneCycle) {
   // More candidates than the inline buffer holds (64): every one is delivered once, in full or short.
-  for (int i = 0; i < 70; ++i) say(L2, "m" + std::to_string(i));
+  for (int i = 0; i < 70; ++i) say(L2, std::string("m").append(std::to_string(i)));
   sim().step();
   Ear ear;
   ear.partial = {true, true};

@@ -5,6 +5,13 @@
 // is never reset to the recorded one. The one exception is what the README lists as
 // random even with noise off: a tackle's success draw takes the recorded outcome (a catch
 // inside the area has probability 1, so it needs nothing).
+//
+// After each step a sim::Perception (seeded with the trace's seed) builds every player's
+// percept; its referee messages, sense_body (in the layout of the player's protocol version)
+// and hear messages are formatted and compared, text for text and in order, with the
+// sense_body and hear messages of row r+1's `received` (see messages are left out). Row 0's
+// received (the warm-up before round 0) is never compared, and the final row is reached by
+// the step of the round before it.
 #include "tools/lib/conform.hpp"
 
 #include <algorithm>
@@ -15,8 +22,11 @@
 #include <ostream>
 #include <sstream>
 
+#include "sim/perceive.hpp"
+#include "sim/percept_text.hpp"
 #include "sim/simulator.hpp"
 #include "tools/lib/commands.hpp"
+#include "tools/lib/conform_received.hpp"
 
 namespace pitch::conform {
 namespace {
@@ -114,9 +124,45 @@ class Comparer {
     }
   }
 
+  /// Compares the percepts built after the step that produced row `round` with the sense_body
+  /// and hear messages that row records.
+  void compare_percepts(SegmentResult& s, int round, const ReceivedRow& rec, bool sense_body_recorded,
+                        const sim::Perception& perception) {
+    if (!rec.recorded) return;
+    std::vector<std::string> ours;
+    std::vector<const std::string*> theirs;
+    for (std::size_t i = 0; i < trace_.players.size(); ++i) {
+      const TracePlayer& tp = trace_.players[i];
+      const sim::Percept& p = perception.percept(tp.slot);
+      ours.clear();
+      for (const sim::Hear& h : p.referee) ours.push_back(sim::format_hear(h));
+      if (sense_body_recorded) ours.push_back(sim::format_sense_body(p.sense_body, tp.version));
+      for (const sim::Hear& h : p.hears) ours.push_back(sim::format_hear(h));
+      theirs.clear();
+      for (const std::string& m : rec.by_player[i])
+        if (m.rfind("(sense_body ", 0) == 0 || m.rfind("(hear ", 0) == 0) theirs.push_back(&m);
+      const std::size_t n = std::max(ours.size(), theirs.size());
+      s.messages += static_cast<int>(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::string none = "(none)";
+        const std::string& a = k < ours.size() ? ours[k] : none;
+        const std::string& b = k < theirs.size() ? *theirs[k] : none;
+        if (a == b) continue;
+        ++s.message_mismatches;
+        if (!s.first_message.set()) {
+          const std::string& any = k < ours.size() ? a : b;
+          const char* kind = any.rfind("(sense_body ", 0) == 0 ? ".sense_body" : ".hear";
+          s.first_message = {tp.id + kind, round, a, b, 0.0};
+        }
+        if (!s.first.set()) s.first = s.first_message;
+      }
+    }
+  }
+
   static void finish(SegmentResult& s, double tol) {
     s.pass = s.pos <= tol && s.vel <= tol && s.angle <= tol && s.stamina <= tol && s.effort <= tol &&
-             s.recovery <= tol && s.capacity <= tol && s.mode_mismatches == 0 && s.state_mismatches == 0;
+             s.recovery <= tol && s.capacity <= tol && s.mode_mismatches == 0 && s.state_mismatches == 0 &&
+             s.message_mismatches == 0;
   }
 
  private:
@@ -308,6 +354,8 @@ FileResult replay_trace(const Trace& t, const Options& options) {
     simulator.connect(p.side, p.unum, p.goalie, p.version);
     if (p.version < 18) old_protocol = true;
   }
+  sim::Perception perception(t.seed);
+  const Received received = read_received(t);
 
   // The segment that owns each round's commands; its row collects the comparison of row r+1.
   std::vector<int> seg_of_round(t.rounds.size(), -1);
@@ -353,10 +401,13 @@ FileResult replay_trace(const Trace& t, const Options& options) {
         }
       }
       simulator.step();
+      perception.sense(simulator);
 
       // read_trace guarantees that the segments cover rounds 0 .. last_round.
       SegmentResult& row = t.noise ? exact : rows[static_cast<std::size_t>(k)];
       comparer.compare(row, r + 1, simulator, *next.state);
+      comparer.compare_percepts(row, r + 1, received.rows[static_cast<std::size_t>(r + 1)],
+                                received.sense_body_recorded, perception);
 
       if (t.noise && seg != nullptr && seg->rep) {
         for (std::size_t p = 0; p < probes.size(); ++p) {
@@ -379,7 +430,8 @@ FileResult replay_trace(const Trace& t, const Options& options) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     SegmentResult& row = rows[k];
     Comparer::finish(row, options.tolerance);
-    if (t.see_recorded) row.note = "see messages not compared (later issue)";
+    // The see messages have random parts; tests/sim/see_trace_test.cpp checks them instead.
+    if (t.see_recorded) row.note = "see messages not compared here (see_trace_test)";
     if (old_protocol) row.note += std::string(row.note.empty() ? "" : "; ") + "pre-v18 player started without synch_see";
   }
   Comparer::finish(exact, options.tolerance);
@@ -487,6 +539,7 @@ std::vector<std::string> segment_cells(const std::string& scenario, const Segmen
           err_text(s.capacity),
           std::to_string(s.mode_mismatches),
           std::to_string(s.state_mismatches),
+          std::to_string(s.message_mismatches) + "/" + std::to_string(s.messages),
           s.pass ? "PASS" : "FAIL",
           worst};
 }
@@ -505,6 +558,9 @@ nlohmann::json segment_json(const SegmentResult& s, bool exact_only) {
                       {"capacity_err", s.capacity},
                       {"mode_mismatches", s.mode_mismatches},
                       {"state_mismatches", s.state_mismatches},
+                      {"messages", s.messages},
+                      {"message_mismatches", s.message_mismatches},
+                      {"first_message", field_error_json(s.first_message)},
                       {"pass", s.pass},
                       {"worst", field_error_json(s.worst)},
                       {"first", field_error_json(s.first)},
@@ -522,20 +578,28 @@ nlohmann::json segment_json(const SegmentResult& s, bool exact_only) {
 void print_table(std::ostream& out, const std::vector<FileResult>& results, bool failures_only) {
   Table det;
   det.rows.push_back({"scenario", "segment", "cycles", "pos", "vel", "angle", "stamina", "effort", "recovery",
-                      "capacity", "mode", "state", "result", "worst / note"});
+                      "capacity", "mode", "state", "percept", "result", "worst / note"});
   det.details.push_back("");
   Table ks;
   ks.rows.push_back({"scenario", "field", "n", "m", "D", "D_crit", "p", "result"});
   int seg_pass = 0, seg_fail = 0, ks_pass = 0, ks_fail = 0;
+  long messages = 0, message_mismatches = 0;
   for (const FileResult& f : results) {
     auto add = [&](const SegmentResult& s, bool exact_only) {
       (s.pass ? seg_pass : seg_fail)++;
+      messages += s.messages;
+      message_mismatches += s.message_mismatches;
       if (failures_only && s.pass) return;
       det.rows.push_back(segment_cells(f.scenario, s, exact_only));
       std::string detail;
       if (!s.pass && s.first.set()) detail = "    first divergence: " + field_error_text(s.first) + "\n";
       if (!s.pass && s.worst.set() && s.worst.round != s.first.round)
         detail += "    worst:            " + field_error_text(s.worst) + "\n";
+      if (!s.pass && s.first_message.set()) {
+        detail += "    first percept mismatch: r" + std::to_string(s.first_message.round) + " " +
+                  s.first_message.field + "\n      sim: " + s.first_message.sim + "\n      rec: " +
+                  s.first_message.rec + "\n";
+      }
       det.details.push_back(detail);
     };
     for (const SegmentResult& s : f.segments) add(s, false);
@@ -564,6 +628,7 @@ void print_table(std::ostream& out, const std::vector<FileResult>& results, bool
       << "conform: " << results.size() << " traces; " << seg_pass + seg_fail << " rows: " << seg_pass << " PASS, "
       << seg_fail << " FAIL";
   if (ks_pass + ks_fail > 0) out << "; " << ks_pass + ks_fail << " KS fields: " << ks_pass << " PASS, " << ks_fail << " FAIL";
+  out << "; " << messages << " sense_body/hear messages compared, " << message_mismatches << " differ";
   out << '\n';
 }
 

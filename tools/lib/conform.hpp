@@ -1,7 +1,9 @@
 // Conformance replay of recorded rcssserver traces: the trace's trainer and player
 // commands are replayed through sim::Simulator and every recorded state is compared with
-// the simulated one. One result row per segment; noise-on traces are compared per field
-// with a two-sample Kolmogorov–Smirnov test over their repetitions.
+// the simulated one, and the percepts built after each step (sim::Perception) are written as
+// rcss text and compared with the sense_body and hear messages the clients received. One
+// result row per segment; noise-on traces are compared per field with a two-sample
+// Kolmogorov–Smirnov test over their repetitions.
 #pragma once
 #include <cstdint>
 #include <iosfwd>
@@ -39,6 +41,9 @@ struct SegmentResult {
   double pos = 0, vel = 0, angle = 0, stamina = 0, effort = 0, recovery = 0, capacity = 0;
   int mode_mismatches = 0;      ///< rows whose playmode, score or time differ
   int state_mismatches = 0;     ///< (row, player) pairs whose state bits, counters, view, focus or type differ
+  int messages = 0;             ///< sense_body and hear messages compared with the recorded `received`
+  int message_mismatches = 0;   ///< of those, the ones whose text differs (or that only one side has)
+  FieldError first_message;     ///< the first differing message: "l1.sense_body", "l2.hear"
   FieldError worst;             ///< largest continuous error over tolerance (else empty)
   FieldError first;             ///< first field over tolerance or mismatching, in replay order
   std::string note;

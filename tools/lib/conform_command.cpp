@@ -17,7 +17,9 @@ void add_conform_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "conform", "Replay recorded rcssserver traces (.jsonl) and compare every cycle with the simulation");
+      "conform",
+      "Replay recorded rcssserver traces (.jsonl) and compare every cycle with the simulation: states, and the "
+      "sense_body and hear messages each player received");
   cmd->add_option("paths", args->paths, "trace files or directories of .jsonl traces")->required();
   cmd->add_flag("--json", args->json, "machine-readable output");
   cmd->add_flag("--failures", args->failures_only, "list only the failing rows");

@@ -1,0 +1,54 @@
+// The Perception driver: after each step, every enabled player's percept in the order a v19
+// client receives it (spec §10.2): referee messages, sense_body, fullstate, hear, see. The
+// percept buffers are reused from cycle to cycle, so a cycle without announcements or says
+// allocates nothing here.
+#include "sim/perceive.hpp"
+
+#include "sim/fullstate.hpp"
+#include "sim/hear.hpp"
+
+namespace sim {
+
+Perception::Perception(std::uint64_t seed) {
+  for (int slot = 0; slot < kNumPlayers; ++slot)
+    see_rng_[static_cast<std::size_t>(slot)] = Rng(seed, StreamId::SeeNoiseBase, slot);
+}
+
+void Perception::sense(Simulator& sim) {
+  // Drained once; every player gets its own copy.
+  const std::vector<RefereeMessage> announcements = sim.take_announcements();
+  // The range test of hear wants the positions at the time of each say. The simulator keeps
+  // only who said what, so the post-step positions stand in for them (they differ by one
+  // cycle's movement, or by a move made in the same cycle as the say).
+  std::array<Vec2, kNumPlayers> say_pos{};
+  if (!sim.said().empty())
+    for (int slot = 0; slot < kNumPlayers; ++slot)
+      say_pos[static_cast<std::size_t>(slot)] = sim.world().players[static_cast<std::size_t>(slot)].pos;
+  const Ear ear;  // the defaults: (ear ...) is not implemented
+
+  for (int slot = 0; slot < kNumPlayers; ++slot) {
+    Percept& p = percepts_[static_cast<std::size_t>(slot)];
+    Rng& rng = see_rng_[static_cast<std::size_t>(slot)];
+    p.referee.clear();
+    p.hears.clear();
+    p.see.reset();
+    const Player& player = sim.world().players[static_cast<std::size_t>(slot)];
+    if (!player.enabled) {
+      p.fullstate.reset();
+      p.sense_body = SenseBody{};
+      continue;
+    }
+    append_referee_hears(announcements, p.referee);
+    p.sense_body = make_sense_body(sim, slot);
+    if (fullstate_on(sim.sp(), player.side)) {
+      if (!p.fullstate) p.fullstate.emplace();
+      fill_fullstate(sim, slot, *p.fullstate);
+    } else {
+      p.fullstate.reset();
+    }
+    make_hears(sim, slot, say_pos, ear, rng, p.hears);
+    p.see = make_see(sim, slot, rng);
+  }
+}
+
+}  // namespace sim
