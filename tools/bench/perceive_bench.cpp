@@ -1,11 +1,13 @@
 // Google Benchmarks of the sensors: Perception::sense for 22 players after a step (referee
 // messages, sense_body, hear, see on its schedule), with and without a say from every player,
-// and sense_body alone. Run: build/tools/pitch_benchmarks --benchmark_filter=Perception
+// and hear and sense_body alone. Run: build/tools/pitch_benchmarks --benchmark_filter=Perception
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <memory>
 #include <string>
 
+#include "sim/hear.hpp"
 #include "sim/perceive.hpp"
 #include "sim/simulator.hpp"
 
@@ -67,6 +69,29 @@ void BM_PerceptionSenseWithSays(benchmark::State& state) {
   state.counters["hears_l1"] = static_cast<double>(heard) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_PerceptionSenseWithSays);
+
+/// make_hears alone: a say from every player, delivered to the 22 listeners.
+void BM_Hear22(benchmark::State& state) {
+  auto s = mid_game(1);
+  for (int slot = 0; slot < sim::kNumPlayers; ++slot)
+    s->execute(slot, sim::Command::say(std::string("p").append(std::to_string(slot))));
+  s->step();
+  std::array<sim::Vec2, sim::kNumPlayers> pos{};
+  for (int slot = 0; slot < sim::kNumPlayers; ++slot)
+    pos[static_cast<std::size_t>(slot)] = s->world().players[static_cast<std::size_t>(slot)].pos;
+  sim::Rng rng(1, sim::StreamId::SeeNoiseBase, 0);
+  std::vector<sim::Hear> out;
+  for (auto _ : state) {
+    for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
+      sim::Player& p = s->world().players[static_cast<std::size_t>(slot)];
+      p.hear_capacity_our = p.hear_capacity_opp = 1;
+      out.clear();
+      sim::make_hears(*s, slot, pos, sim::Ear{}, rng, out);
+      benchmark::DoNotOptimize(out.data());
+    }
+  }
+}
+BENCHMARK(BM_Hear22);
 
 /// make_sense_body for the 22 players alone.
 void BM_SenseBody22(benchmark::State& state) {
