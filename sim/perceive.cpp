@@ -17,13 +17,8 @@ Perception::Perception(std::uint64_t seed) {
 void Perception::sense(Simulator& sim) {
   // Drained once; every player gets its own copy.
   const std::vector<RefereeMessage> announcements = sim.take_announcements();
-  // The range test of hear wants the positions at the time of each say. The simulator keeps
-  // only who said what, so the post-step positions stand in for them (they differ by one
-  // cycle's movement, or by a move made in the same cycle as the say).
-  std::array<Vec2, kNumPlayers> say_pos{};
-  if (!sim.said().empty())
-    for (int slot = 0; slot < kNumPlayers; ++slot)
-      say_pos[static_cast<std::size_t>(slot)] = sim.world().players[static_cast<std::size_t>(slot)].pos;
+  // The range test of hear measures at the time of the says, before the step moved anyone.
+  const std::array<Vec2, kNumPlayers>& say_pos = sim.say_positions();
   const Ear ear;  // the defaults: (ear ...) is not implemented
 
   for (int slot = 0; slot < kNumPlayers; ++slot) {

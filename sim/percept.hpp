@@ -104,7 +104,7 @@ struct FullStatePlayer {
   int type = 0;
   double x = 0, y = 0, vx = 0, vy = 0, body = 0, neck = 0;  ///< global frame, degrees
   bool pointing = false;
-  double arm_dist = 0, arm_dir = 0;  ///< own: degrees; others: radians, unconverted (Q8)
+  double arm_dist = 0, arm_dir = 0;  ///< radians, unconverted, for every entry (Q8); the own arm in degrees is FullState::arm_target_dir
   double focus_dist = 0, focus_dir = 0;
   double stamina = 0, effort = 0, recovery = 0, capacity = 0;
   char action = 0;             ///< 't', 'k', 'f' or 0

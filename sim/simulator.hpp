@@ -2,6 +2,7 @@
 // parameters, the player types, the physics random stream and the referee.
 // Player commands act when executed (spec §3.2); step() runs one cycle (§3.3).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -97,6 +98,9 @@ class Simulator {
     std::string message;
   };
   const std::vector<Said>& said() const { return said_; }
+  /// Every player's position when the first message of the last cycle was said (the range
+  /// test of hear measures at say time, spec §8.9). Valid while said() is not empty.
+  const std::array<Vec2, kNumPlayers>& say_positions() const { return say_positions_; }
 
   // --- trainer (offline coach) ---------------------------------------------
   /// (move (ball) x y [dir [vx vy]]): position and velocity; a held ball is released.
@@ -149,6 +153,7 @@ class Simulator {
   std::unique_ptr<Referee> referee_;
   std::vector<RefereeMessage> pending_announcements_;
   std::vector<Said> said_;
+  std::array<Vec2, kNumPlayers> say_positions_{};
   std::optional<bool> forced_tackle_;
   bool reset_pending_ = false;
   std::array<bool, 2> types_fixed_{false, false};

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "sim/hear.hpp"
+#include "sim/perceive.hpp"
 #include "sim/percept_text.hpp"
 #include "tests/sim/physics_fixture.hpp"
 
@@ -240,6 +241,34 @@ TEST(RefereeHears, OneMessagePerAnnouncementInOrder) {
   EXPECT_EQ(format_hear(out[0]), "(hear 0 referee play_on)");
   EXPECT_EQ(format_hear(out[1]), "(hear 7 referee goal_l_1)");
   EXPECT_EQ(format_hear(out[2]), "(hear 7 referee kick_off_r)");
+}
+
+}  // namespace
+}  // namespace sim
+
+namespace sim {
+namespace {
+
+TEST(HearRange, MeasuredWhereThePlayersStoodWhenTheSayWasMade) {
+  Params params;
+  params.server.player_rand = 0.0;
+  SimulatorOptions o;
+  o.referee_enabled = false;
+  Simulator s(params, {default_player_type(params)}, 1, o);
+  s.connect(Side::Left, 1);
+  s.connect(Side::Left, 2);
+  s.trainer_change_mode(PlayMode::PlayOn);
+  s.trainer_move_player(0, {0.0, 0.0}, 0.0, Vec2{0.0, 0.0});
+  s.trainer_move_player(1, {49.9, 0.0}, 0.0, Vec2{0.9, 0.0});  // within 50 m now, beyond after the step
+  s.execute(0, Command::say("hi"));
+  s.step();
+  ASSERT_GT(s.world().players[1].pos.x, 50.0);
+  EXPECT_DOUBLE_EQ(s.say_positions()[1].x, 49.9);
+  Perception perception(1);
+  perception.sense(s);
+  bool heard = false;
+  for (const Hear& h : perception.percept(1).hears) heard = heard || h.message == "hi";
+  EXPECT_TRUE(heard);
 }
 
 }  // namespace
