@@ -1,10 +1,13 @@
 // The interface through which every team plays: a per-player Agent that turns what
 // the player knows into commands, and a Team that makes its 11 agents.
 //
-// For now an agent is given the full world state (like rcss fullstate). A later issue
-// replaces AgentInput::fullstate with a Percept; agents read the world only through
-// AgentInput, so that change stays inside this struct and the agents' own code.
+// An agent knows what a real rcss client knows: what the connection told it (side, unum,
+// goalie, the server and player parameters, the player types, its team's type ids) and the
+// messages it received this cycle (a sim::Percept). It never sees the true world; only when
+// the server's fullstate is on for its side (server::fullstate_l / fullstate_r) does it get
+// the fullstate message, as an rcss client would.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -12,6 +15,7 @@
 
 #include "sim/command.hpp"
 #include "sim/params.hpp"
+#include "sim/percept.hpp"
 #include "sim/player_type.hpp"
 #include "sim/world.hpp"
 
@@ -19,18 +23,26 @@ namespace agents {
 
 /// What one agent knows when it decides, once per cycle.
 struct AgentInput {
-  const sim::World* fullstate = nullptr;                ///< the true world, global frame (read only)
-  const sim::Params* params = nullptr;                  ///< server and player parameters
-  const std::vector<sim::PlayerType>* types = nullptr;  ///< player types, indexed by type id
-  sim::Side side = sim::Side::Left;                     ///< own side
-  int unum = 1;                                         ///< own uniform number, 1..11
+  /// What this player received after the last step (referee hears, sense_body, hears, see);
+  /// nullptr before the first step, when only the connection messages have arrived.
+  const sim::Percept* percept = nullptr;
+  /// The fullstate message (global frame), only when the server's fullstate is on for this
+  /// side; nullptr otherwise. It points into *percept.
+  const sim::FullState* fullstate = nullptr;
+  const sim::Params* params = nullptr;                  ///< server and player parameters (server_param, player_param)
+  const std::vector<sim::PlayerType>* types = nullptr;  ///< player types, indexed by type id (player_type messages)
+  sim::Side side = sim::Side::Left;                     ///< own side (init)
+  int unum = 1;                                         ///< own uniform number, 1..11 (init)
+  bool goalie = false;                                  ///< connected as the goalie
+  /// Type ids of the own team, index unum-1 (change_player_type UNUM TYPE, sent to teammates;
+  /// the opponents' types are not told).
+  std::array<int, sim::kTeamSize> team_types{};
 
-  const sim::World& world() const { return *fullstate; }
   const sim::ServerParams& sp() const { return params->server; }
-  const sim::Player& self() const { return fullstate->player(side, unum); }
-  const sim::PlayerType& type_of(const sim::Player& p) const {
-    return (*types)[static_cast<std::size_t>(p.type)];
-  }
+  int own_type() const { return team_types[static_cast<std::size_t>(unum - 1)]; }
+  const sim::PlayerType& type(int id) const { return (*types)[static_cast<std::size_t>(id)]; }
+  /// The type of teammate `unum` (the own team's types are known from connection).
+  const sim::PlayerType& teammate_type(int mate) const { return type(team_types[static_cast<std::size_t>(mate - 1)]); }
 };
 
 /// One player's decision maker. Agents only produce commands; they never change the world.

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "agents/world_model/action_model.hpp"
+
 namespace agents::chaser {
 
 double dash_power_budget(const PlayerView& me, double wanted) {
-  const double stamina = me.raw->stamina;
-  if (stamina - wanted >= kStaminaReserve) return wanted;
-  return std::min(wanted, me.raw->recovery * me.type->stamina_inc_max);
+  if (me.stamina - wanted >= kStaminaReserve) return wanted;
+  return std::min(wanted, me.recovery * me.type->stamina_inc_max);
 }
 
 std::optional<sim::Command> face(const PlayerView& me, sim::Vec2 target, double tolerance) {
@@ -31,15 +32,18 @@ std::optional<sim::Command> go_to(const PlayerView& me, sim::Vec2 target, double
   return sim::Command::dash(dash_power_budget(me, power));
 }
 
+std::optional<sim::Command> step_to(const PlayerView& me, sim::Vec2 target, double arrive, double power) {
+  const sim::Vec2 to = target - (me.pos + me.vel);
+  if (to.r() <= arrive) return std::nullopt;
+  const double dir = std::rint(sim::rad2deg(sim::normalize_angle(to.th() - me.body)));
+  return sim::Command::dash(dash_power_budget(me, power), dir);
+}
+
 sim::Command kick_to_velocity(const OwnFrame& f, const PlayerView& me, sim::Vec2 wanted) {
   const sim::ServerParams& sp = f.sp();
   const sim::PlayerType& t = *me.type;
   // Kick efficiency of the ball's place relative to the body (spec §4.5).
-  const sim::Vec2 rel = f.ball - me.pos;
-  const double dir_diff = std::fabs(sim::normalize_angle(rel.th() - me.body));
-  const double dist_ball = rel.r() - t.player_size - sp.ball_size;
-  const double rate = t.kick_power_rate *
-                      std::max(0.0, 1.0 - 0.25 * dir_diff / sim::kPi - 0.25 * dist_ball / t.kickable_margin);
+  const double rate = world_model::kick_rate(t, sp, f.ball - me.pos, me.body);
   const double max_accel = std::min(sp.maxpower * rate, sp.ball_accel_max);
   const double speed = std::min(wanted.r(), sp.ball_speed_max);
   const sim::Vec2 u = wanted.normalized(1.0);

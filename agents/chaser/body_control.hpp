@@ -23,6 +23,11 @@ std::optional<sim::Command> face(const PlayerView& me, sim::Vec2 target, double 
 /// body points off the target; otherwise a dash of `power` (budgeted).
 std::optional<sim::Command> go_to(const PlayerView& me, sim::Vec2 target, double arrive, double power);
 
+/// One command moving `me` toward a near `target` without turning: none within `arrive`
+/// metres, otherwise a dash of `power` (budgeted) in the target's direction relative to
+/// the body (rcss dashes in any direction, slower sideways and backwards, spec §4.1).
+std::optional<sim::Command> step_to(const PlayerView& me, sim::Vec2 target, double arrive, double power);
+
 /// The kick that gives the ball velocity `wanted` (own frame), or, when one kick cannot,
 /// the fastest ball velocity along `wanted`'s direction. Requires the ball kickable.
 sim::Command kick_to_velocity(const OwnFrame& f, const PlayerView& me, sim::Vec2 wanted);

@@ -8,6 +8,7 @@
 #include "agents/chaser/goalie.hpp"
 #include "agents/chaser/intercept.hpp"
 #include "agents/chaser/kick_choice.hpp"
+#include "agents/chaser/look.hpp"
 #include "agents/chaser/team_play.hpp"
 
 namespace agents::chaser {
@@ -20,6 +21,26 @@ constexpr double kOwnGoalX = -52.5;
 constexpr int kTakerLockCycles = 60;
 /// Radius our players keep from the ball in the other side's set plays (rcss clears to 9.15).
 constexpr double kSetPlayClearance = 10.0;
+/// A field player within this many metres of the believed set-play taker goes for the ball too.
+constexpr double kTakerMargin = 1.5;
+/// A ball unseen for longer than this is searched for.
+constexpr int kBallForgetCycles = 20;
+
+bool ball_missing(const OwnFrame& f) { return !f.ball_known || f.ball_lost || f.ball_age > kBallForgetCycles; }
+
+// Looking for a ball it has lost: turn on the spot; with the neck sweeping as well, the view
+// cone comes round in a few cycles.
+sim::Command search_ball() { return sim::Command::turn(60.0); }
+
+// A player believed near the ball now: recently seen within its kickable area (plus the
+// belief's slack), or seen kicking this cycle close to it.
+bool plays_ball(const OwnFrame& f, const PlayerView& p) {
+  if (!p.enabled || p.age > 3) return false;
+  const double area = p.kickable_area(f.sp().ball_size);
+  const double d = (p.pos - f.ball).r();
+  if (d <= area + 0.3) return true;
+  return p.age == 0 && p.action == 'k' && d <= area + 1.5;
+}
 
 bool is_penalty_setup(PlayMode m) { return m == PlayMode::PenaltySetup_Left || m == PlayMode::PenaltySetup_Right; }
 bool is_penalty_ready(PlayMode m) { return m == PlayMode::PenaltyReady_Left || m == PlayMode::PenaltyReady_Right; }
@@ -36,48 +57,72 @@ std::optional<sim::Command> run_to_intercept(const OwnFrame& f, const PlayerView
 // The goalie's guard of `goal`: to its guard point, then face the ball.
 std::optional<sim::Command> guard(const OwnFrame& f, const PlayerView& me, sim::Vec2 goal) {
   const sim::Vec2 target = guard_position(goal, f.ball);
-  const double power = (target - me.pos).r() > 3.0 ? 100.0 : 50.0;
-  if (auto c = go_to(me, target, 0.7, power)) return c;
+  const double dist = (target - me.pos).r();
+  // Near the guard point the goalie steps there facing the ball instead of turning its back on it.
+  if (auto c = dist > 4.0 ? go_to(me, target, 0.7, 100.0) : step_to(me, target, 0.7, dist > 2.0 ? 100.0 : 60.0)) return c;
   return face(me, f.ball, sim::deg2rad(15.0));
 }
 
 }  // namespace
 
 void ChaserAgent::act(const AgentInput& input, sim::Commands& out) {
-  const OwnFrame f = make_own_frame(input);
-  if (!f.me().enabled) return;
-  remember(f);
-  if (auto c = decide(f)) out.push_back(*c);
+  const std::size_t first = out.size();
+  wm_.update(input);
+  const OwnFrame f = make_own_frame(input, wm_);
+  if (f.me().enabled) {
+    remember(f);
+    const std::optional<sim::Command> body = decide(f);
+    if (body) out.push_back(*body);
+    if (situation_of(f.mode(), f.side) != Situation::Idle) {
+      if (auto neck = look_at_ball(f, body)) out.push_back(*neck);
+      if (auto view = choose_view(f)) out.push_back(*view);
+    }
+  }
+  // The world model dead-reckons from what was sent (only this agent's own commands).
+  sent_.assign(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  wm_.sent(sent_);
 }
 
 void ChaserAgent::remember(const OwnFrame& f) {
   ChaserMemory& m = memory_;
   const PlayMode mode = f.mode();
   const Situation now = situation_of(mode, f.side);
+  const bool was_ours = m.mode != PlayMode::Count && situation_of(m.mode, f.side) == Situation::OurSetPlay;
+  // The kick sent last cycle, in our set play, reached the ball: this player took it.
+  if (was_ours && f.wm->kicked()) m.took_set_play = true;
   if (mode != m.mode) {
     // A set play of ours that turned into play_on was ended by its taker's kick: the
     // taker must not touch the ball again before someone else does (free-kick fault, §7.9).
-    const bool was_ours = m.mode != PlayMode::Count && situation_of(m.mode, f.side) == Situation::OurSetPlay;
+    // Each player knows whether it kicked; of the others it can only guess.
     if (was_ours && now == Situation::PlayOn) {
-      m.locked_taker = m.last_taker;
+      m.locked_taker = m.took_set_play ? f.self_unum : (m.last_taker == f.self_unum ? 0 : m.last_taker);
+      for (const PlayerView& p : f.mates)
+        if (!m.took_set_play && p.unum != f.self_unum && p.age == 0 && p.action == 'k') m.locked_taker = p.unum;
       m.lock_age = 0;
     } else if (now != Situation::PlayOn) {
       m.locked_taker = 0;
     }
+    m.took_set_play = false;
     m.mode = mode;
     m.mode_age = 0;
   } else {
     ++m.mode_age;
   }
 
-  // Our goalie's own touches do not count: only a teammate's kick makes a catch a back pass.
+  // Who plays the ball now, as far as this player can tell. Our goalie's own touches do not
+  // count: only a teammate's kick makes a catch a back pass.
   bool ours = false, theirs = false;
-  for (const PlayerView& p : f.mates) ours = ours || (!p.goalie && f.kickable(p));
-  for (const PlayerView& p : f.opps) theirs = theirs || f.kickable(p);
+  for (const PlayerView& p : f.mates) ours = ours || (!p.goalie && p.unum != f.self_unum && plays_ball(f, p));
+  if (!f.me().goalie) ours = ours || f.kickable(f.me());
+  for (const PlayerView& p : f.opps) theirs = theirs || plays_ball(f, p);
 
   if (m.locked_taker != 0) {
+    // Released once someone else has played the ball: seen on it, or the ball changed course
+    // away from the taker (not the taker's own kick noise, in the first cycles).
     bool someone_else = theirs;
-    for (const PlayerView& p : f.mates) someone_else = someone_else || (p.unum != m.locked_taker && f.kickable(p));
+    for (const PlayerView& p : f.mates) someone_else = someone_else || (p.unum != m.locked_taker && plays_ball(f, p));
+    const PlayerView& taker = f.mates[static_cast<std::size_t>(m.locked_taker - 1)];
+    if (f.wm->ball().surprised && m.lock_age > 2 && (f.ball - taker.pos).r() > 3.0) someone_else = true;
     if (++m.lock_age > kTakerLockCycles || someone_else) m.locked_taker = 0;
   }
 
@@ -88,7 +133,7 @@ void ChaserAgent::remember(const OwnFrame& f) {
   else if (theirs) m.last_touch = sim::opposite(f.side);
 
   if (is_penalty_setup(mode)) {
-    m.penalty_goal_x = f.input->world().ball.pos.x < 0.0 ? -52.5 : 52.5;
+    m.penalty_goal_x = f.shootout_goal_x != 0.0 ? f.shootout_goal_x : (f.to_global(f.ball).x < 0.0 ? -52.5 : 52.5);
     if (m.mode_age == 0 && now == Situation::OurPenalty) ++m.penalty_kicks;
   }
   m.last_taker = now == Situation::OurSetPlay ? set_play_taker(f) : 0;
@@ -97,7 +142,10 @@ void ChaserAgent::remember(const OwnFrame& f) {
 std::optional<sim::Command> ChaserAgent::decide(const OwnFrame& f) const {
   const PlayerView& me = f.me();
   const sim::Vec2 own_goal{kOwnGoalX, 0.0};
-  switch (situation_of(f.mode(), f.side)) {
+  const Situation situation = situation_of(f.mode(), f.side);
+  const bool positioning = situation == Situation::BeforeKickOff || situation == Situation::AfterGoal;
+  if (!positioning && situation != Situation::Idle && ball_missing(f)) return search_ball();
+  switch (situation) {
     case Situation::Idle:
       return std::nullopt;
     case Situation::BeforeKickOff:
@@ -114,7 +162,7 @@ std::optional<sim::Command> ChaserAgent::decide(const OwnFrame& f) const {
       return me.goalie ? guard(f, me, own_goal) : keep_formation(f, true);
     case Situation::TheirOffence:
       // Our free kick follows: its taker gets ready at the ball (kicks would be faults now).
-      if (set_play_taker(f) == me.unum) return approach_ball(f);
+      if (is_set_play_taker(f, kTakerMargin)) return approach_ball(f);
       return me.goalie ? guard(f, me, own_goal) : keep_formation(f, false);
     case Situation::OurPenalty:
       return our_penalty(f);
@@ -128,7 +176,7 @@ std::optional<sim::Command> ChaserAgent::position_for_kick_off(const OwnFrame& f
   const PlayerView& me = f.me();
   const sim::Vec2 target = kick_off_position(me.unum);
   // The server mirrors a right player's move, so the own-frame target is what we send.
-  if ((me.pos - target).r() > 0.5) return sim::Command::move(target.x, target.y);
+  if (!f.located || (me.pos - target).r() > 0.5) return sim::Command::move(target.x, target.y);
   return face(me, f.ball, sim::deg2rad(20.0));
 }
 
@@ -162,7 +210,7 @@ std::optional<sim::Command> ChaserAgent::goalie_play_on(const OwnFrame& f) const
 std::optional<sim::Command> ChaserAgent::our_set_play(const OwnFrame& f) const {
   const PlayerView& me = f.me();
   const PlayMode mode = f.mode();
-  const bool taker = set_play_taker(f) == me.unum;
+  const bool taker = is_set_play_taker(f, kTakerMargin);
   if (!taker) {
     if (is_kick_off(mode)) return face(me, f.ball, sim::deg2rad(20.0));
     return me.goalie ? guard(f, me, {kOwnGoalX, 0.0}) : keep_formation(f, false);
@@ -170,7 +218,7 @@ std::optional<sim::Command> ChaserAgent::our_set_play(const OwnFrame& f) const {
   // A goal kick stays a goal kick until the ball leaves the area: once kicked, let it go.
   if (is_goal_kick(mode) && f.ball_vel.r() > 0.05) return guard(f, me, {kOwnGoalX, 0.0});
   if (!f.kickable(me)) return approach_ball(f);
-  const bool holding = f.input->world().ball_holder == sim::slot_of(f.side, me.unum);
+  const bool holding = f.our_goalie_holds && me.goalie;
   // Give the others a moment to take their places (well inside the 100-cycle drop-ball timer).
   const int wait = is_kick_off(mode) ? 0 : (holding ? 15 : 5);
   if (memory_.mode_age < wait) return std::nullopt;
@@ -203,7 +251,8 @@ std::optional<sim::Command> ChaserAgent::approach_ball(const OwnFrame& f) const 
 
 sim::Vec2 ChaserAgent::penalty_goal(const OwnFrame& f) const {
   double x = memory_.penalty_goal_x;
-  if (x == 0.0) x = f.input->world().ball.pos.x < 0.0 ? -52.5 : 52.5;
+  if (x == 0.0) x = f.shootout_goal_x;
+  if (x == 0.0) x = f.to_global(f.ball).x < 0.0 ? -52.5 : 52.5;
   return f.to_own({x, 0.0});
 }
 

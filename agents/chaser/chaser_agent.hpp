@@ -1,35 +1,39 @@
 // The chaser player: the teammate nearest the ball intercepts it and kicks toward the
 // opponent goal, the others keep a 4-4-2 formation, the goalie guards and catches, and
 // set plays are taken by the player nearest the ball. A stand-in team that plays a
-// sensible full match through the Agent interface.
+// sensible full match through the Agent interface. It decides from its own world model
+// (agents/world_model), built from its percepts only, and keeps its head on the ball.
 #pragma once
 #include <optional>
 
 #include "agents/chaser/own_frame.hpp"
 #include "agents/chaser/situation.hpp"
 #include "agents/team.hpp"
+#include "agents/world_model/world_model.hpp"
 
 namespace agents::chaser {
 
-/// What a chaser remembers between cycles. Every field is deduced from the world the
-/// same way by every teammate, so the team agrees without communicating.
+/// What a chaser remembers between cycles. Every field is deduced from the player's own
+/// beliefs the same way by every teammate, so the team mostly agrees without communicating.
 struct ChaserMemory {
-  sim::PlayMode mode = sim::PlayMode::Count;  ///< mode seen last cycle
-  int mode_age = 0;                           ///< cycles seen in the current mode (0 on entry)
-  int last_taker = 0;                         ///< taker of our set play seen last cycle
+  sim::PlayMode mode = sim::PlayMode::Count;  ///< mode believed last cycle
+  int mode_age = 0;                           ///< cycles in the current mode (0 on entry)
+  int last_taker = 0;                         ///< taker of our set play believed last cycle
+  bool took_set_play = false;                 ///< this player kicked the ball in the current set play of ours
   int locked_taker = 0;                       ///< set-play taker kept off the ball (free-kick fault rule)
   int lock_age = 0;
-  sim::Side last_touch = sim::Side::Neutral;  ///< side that last had the ball kickable (our goalie aside)
+  sim::Side last_touch = sim::Side::Neutral;  ///< side that last played the ball (our goalie aside); Neutral: unsure
   double penalty_goal_x = 0.0;                ///< global x of the goal the shoot-out uses (0: unknown)
   int penalty_kicks = 0;                      ///< our shoot-out kicks so far (setups entered)
 };
 
 class ChaserAgent final : public Agent {
  public:
-  explicit ChaserAgent(const AgentSetup& setup) : setup_(setup) {}
+  explicit ChaserAgent(const AgentSetup& setup) : setup_(setup), wm_(setup.side, setup.unum) {}
   void act(const AgentInput& input, sim::Commands& out) override;
 
   const ChaserMemory& memory() const { return memory_; }
+  const world_model::WorldModel& world_model() const { return wm_; }
 
  private:
   void remember(const OwnFrame& f);
@@ -46,7 +50,9 @@ class ChaserAgent final : public Agent {
   int penalty_taker() const;
 
   AgentSetup setup_;
+  world_model::WorldModel wm_;
   ChaserMemory memory_;
+  sim::Commands sent_;  ///< this cycle's own commands (a reused buffer)
 };
 
 }  // namespace agents::chaser

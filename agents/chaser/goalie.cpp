@@ -15,7 +15,7 @@ sim::Vec2 guard_position(sim::Vec2 goal, sim::Vec2 ball) {
 
 std::optional<sim::Command> sure_catch(const OwnFrame& f, const PlayerView& me) {
   const sim::ServerParams& sp = f.sp();
-  if (me.raw->catch_ban > 0) return std::nullopt;
+  if (f.catch_ban > 0) return std::nullopt;
   const sim::Vec2 rel = f.ball - me.pos;
   const double stretch = me.type->catchable_area_l_stretch;
   const double sure_length = sp.catchable_area_l * (2.0 - stretch);

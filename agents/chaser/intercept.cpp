@@ -21,8 +21,7 @@ namespace {
 // Top speed reachable by dashing: accel·effort/(1-decay), capped by the type's maximum.
 double top_speed(const PlayerView& p, const sim::ServerParams& sp) {
   const sim::PlayerType& t = *p.type;
-  const double effort = p.raw != nullptr ? p.raw->effort : t.effort_max;
-  return std::min(t.player_speed_max, sp.max_dash_power * t.dash_power_rate * effort / (1.0 - t.player_decay));
+  return std::min(t.player_speed_max, sp.max_dash_power * t.dash_power_rate * p.effort / (1.0 - t.player_decay));
 }
 
 // Running cycles for `dist` (> reach) at `speed`, one more for the acceleration phase.

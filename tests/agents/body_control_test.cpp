@@ -12,7 +12,6 @@ using agents::chaser::dash_power_budget;
 using agents::chaser::face;
 using agents::chaser::go_to;
 using agents::chaser::kick_to_velocity;
-using agents::chaser::make_own_frame;
 
 class BodyControlTest : public ChaserFixture {
  protected:
@@ -29,13 +28,13 @@ class BodyControlTest : public ChaserFixture {
 TEST_F(BodyControlTest, KickGivesTheWantedVelocity) {
   place(kicker, {0.0, 0.0}, 0.0);
   ball({0.5, 0.2});
-  const agents::AgentInput in = input(kicker);
-  const auto f = make_own_frame(in);
+  const auto& f = frame(kicker);
   const Vec2 wanted{1.5, 0.5};
   const sim::Command k = kick_to_velocity(f, f.me(), wanted);
   ASSERT_EQ(k.type, sim::CommandType::Kick);
   sim->execute(kicker, k);
   sim->step();
+  changed();
   // Noise off: the ball leaves with exactly `wanted`, decayed once by the step.
   EXPECT_NEAR(w().ball.vel.x, wanted.x * 0.94, 1e-12);
   EXPECT_NEAR(w().ball.vel.y, wanted.y * 0.94, 1e-12);
@@ -45,8 +44,7 @@ TEST_F(BodyControlTest, KickOnTheRightSideUsesTheMirroredFrame) {
   const int r = slot(Side::Right, 10);
   place(r, {0.0, 0.0}, 180.0);
   ball({-0.5, 0.2});
-  const agents::AgentInput in = input(r);
-  const auto f = make_own_frame(in);
+  const auto& f = frame(r);
   // Own frame: the right team attacks +x there, which is -x in the global frame.
   sim->execute(r, kick_to_velocity(f, f.me(), {1.0, 0.0}));
   sim->step();
@@ -57,12 +55,12 @@ TEST_F(BodyControlTest, KickOnTheRightSideUsesTheMirroredFrame) {
 TEST_F(BodyControlTest, TooHardAKickStillGoesTheWantedWay) {
   place(kicker, {0.0, 0.0}, 0.0);
   ball({0.6, 0.0}, {0.0, -1.0});
-  const agents::AgentInput in = input(kicker);
-  const auto f = make_own_frame(in);
+  const auto& f = frame(kicker);
   const sim::Command k = kick_to_velocity(f, f.me(), {3.0, 0.0});
   EXPECT_DOUBLE_EQ(k.a, 100.0);
   sim->execute(kicker, k);
   sim->step();
+  changed();
   // The sideways motion is cancelled and the rest of the kick goes along +x.
   EXPECT_NEAR(w().ball.vel.y, 0.0, 1e-12);
   EXPECT_GT(w().ball.vel.x, 1.0);
@@ -70,8 +68,7 @@ TEST_F(BodyControlTest, TooHardAKickStillGoesTheWantedWay) {
 
 TEST_F(BodyControlTest, FaceTurnsOntoTheTargetDespiteInertia) {
   place(kicker, {0.0, 0.0}, 0.0, {0.5, 0.0});
-  const agents::AgentInput in = input(kicker);
-  const auto f = make_own_frame(in);
+  const auto& f = frame(kicker);
   // From pos + vel = (0.5, 0), the target lies 20 degrees off the body.
   const Vec2 target = Vec2{0.5, 0.0} + Vec2::polar(10.0, sim::deg2rad(20.0));
   const auto turn = face(f.me(), target, sim::deg2rad(1.0));
@@ -79,14 +76,14 @@ TEST_F(BodyControlTest, FaceTurnsOntoTheTargetDespiteInertia) {
   EXPECT_NEAR(turn->a, 20.0 * (1.0 + 5.0 * 0.5), 1e-9);
   sim->execute(kicker, *turn);
   sim->step();
+  changed();
   EXPECT_NEAR(sim::rad2deg(pl(kicker).body), 20.0, 1e-9);
   EXPECT_FALSE(face(f.me(), Vec2{10.5, 0.0}, sim::deg2rad(1.0)).has_value());
 }
 
 TEST_F(BodyControlTest, GoToDashesTurnsOrStops) {
   place(kicker, {0.0, 0.0}, 0.0);
-  const agents::AgentInput in = input(kicker);
-  const auto f = make_own_frame(in);
+  const auto& f = frame(kicker);
   const auto ahead = go_to(f.me(), {20.0, 0.0}, 1.0, 80.0);
   ASSERT_TRUE(ahead.has_value());
   EXPECT_EQ(ahead->type, sim::CommandType::Dash);
@@ -98,11 +95,10 @@ TEST_F(BodyControlTest, GoToDashesTurnsOrStops) {
 }
 
 TEST_F(BodyControlTest, DashesAreThrottledNearTheStaminaReserve) {
-  const agents::AgentInput in = input(kicker);
-  auto f = make_own_frame(in);
-  EXPECT_DOUBLE_EQ(dash_power_budget(f.me(), 100.0), 100.0);
+  EXPECT_DOUBLE_EQ(dash_power_budget(frame(kicker).me(), 100.0), 100.0);
   pl(kicker).stamina = 2850.0;  // 2850 - 100 < 2800: only what recovers per cycle
-  f = make_own_frame(in);
+  changed();
+  const auto& f = frame(kicker);
   EXPECT_DOUBLE_EQ(dash_power_budget(f.me(), 100.0), 45.0);
   EXPECT_DOUBLE_EQ(dash_power_budget(f.me(), 40.0), 40.0);
 }

@@ -1,5 +1,8 @@
 // A stadium for chaser scenarios: noise off, referee on, 2×11 players connected and
-// placed by the test, each with its own ChaserAgent; helpers to run one agent or whole cycles.
+// placed by the test, each with its own ChaserAgent fed by sim::Perception as the match
+// runner feeds it. With `fullstate` (the default) the server sends fullstate to both
+// sides, so decisions can be checked against exact values; without it the agents see only
+// their sense_body, see and hear messages.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -9,7 +12,10 @@
 #include "agents/chaser/chaser_agent.hpp"
 #include "agents/chaser/formation.hpp"
 #include "agents/chaser/own_frame.hpp"
+#include "agents/world_model/world_model.hpp"
+#include "sim/perceive.hpp"
 #include "sim/simulator.hpp"
+#include "tools/lib/agent_input.hpp"
 
 namespace chaser_test {
 
@@ -17,28 +23,41 @@ using sim::PlayMode;
 using sim::Side;
 using sim::Vec2;
 
-inline sim::Params quiet_params() {
+inline sim::Params quiet_params(bool fullstate = true) {
   sim::Params p;
   p.server.player_rand = 0.0;
   p.server.ball_rand = 0.0;
   p.server.kick_rand = 0.0;
   p.server.wind_none = true;
+  p.server.fullstate_l = fullstate;
+  p.server.fullstate_r = fullstate;
   p.player.allow_mult_default_type = true;  // every player type 0
   return p;
 }
 
 inline int slot(Side side, int unum) { return sim::slot_of(side, unum); }
 
+/// The first body command of `c` (neither turn_neck, change_view nor say), or nullptr.
+inline const sim::Command* body_command(const sim::Commands& c) {
+  for (const auto& x : c)
+    if (x.type != sim::CommandType::TurnNeck && x.type != sim::CommandType::ChangeView &&
+        x.type != sim::CommandType::Say)
+      return &x;
+  return nullptr;
+}
+
 class ChaserFixture : public ::testing::Test {
  protected:
   sim::Params params = quiet_params();
   std::unique_ptr<sim::Simulator> sim;
+  std::unique_ptr<sim::Perception> perception;
   std::vector<std::unique_ptr<agents::chaser::ChaserAgent>> agents;
 
   /// Builds the stadium with all 22 players connected (unum 1 goalie) at their kick-off
   /// positions (right side mirrored), facing the opponent goal, in `mode`.
   void make(PlayMode mode = PlayMode::PlayOn) {
     sim = std::make_unique<sim::Simulator>(params, 1);
+    perception = std::make_unique<sim::Perception>(1);
     sim->set_team_name(Side::Left, "L");
     sim->set_team_name(Side::Right, "R");
     agents.clear();
@@ -51,23 +70,32 @@ class ChaserFixture : public ::testing::Test {
         agents.push_back(std::make_unique<agents::chaser::ChaserAgent>(agents::AgentSetup{side, unum, 1}));
       }
     }
+    // The mode change is announced: the agents hear it with their first percept.
     if (mode != PlayMode::BeforeKickOff) sim->trainer_change_mode(mode);
-    sim->take_announcements();
+    dirty = true;
   }
 
   sim::World& w() { return sim->world(); }
   sim::Player& pl(int s) { return w().players[static_cast<std::size_t>(s)]; }
-  void place(int s, Vec2 pos, double body_deg = 0.0, Vec2 vel = {}) { sim->trainer_move_player(s, pos, body_deg, vel); }
-  void ball(Vec2 pos, Vec2 vel = {}) { sim->trainer_move_ball(pos, vel); }
+  void place(int s, Vec2 pos, double body_deg = 0.0, Vec2 vel = {}) {
+    sim->trainer_move_player(s, pos, body_deg, vel);
+    dirty = true;
+  }
+  void ball(Vec2 pos, Vec2 vel = {}) {
+    sim->trainer_move_ball(pos, vel);
+    dirty = true;
+  }
+  /// Marks the world as changed behind the fixture's back (e.g. sim->kick_off()).
+  void changed() { dirty = true; }
 
-  agents::AgentInput input(int s) const {
-    agents::AgentInput in;
-    in.fullstate = &sim->world();
-    in.params = &sim->params();
-    in.types = &sim->types();
-    in.side = s < sim::kTeamSize ? Side::Left : Side::Right;
-    in.unum = s % sim::kTeamSize + 1;
-    return in;
+  /// The input of slot `s` as the match runner builds it; the sensors run first when the
+  /// world changed since they last did.
+  agents::AgentInput input(int s) {
+    if (dirty) {
+      perception->sense(*sim);
+      dirty = false;
+    }
+    return pitch::make_agent_input(*sim, perception.get(), s);
   }
   /// What the agent of slot `s` decides now (nothing is executed).
   sim::Commands act(int s) {
@@ -75,11 +103,35 @@ class ChaserFixture : public ::testing::Test {
     agents[static_cast<std::size_t>(s)]->act(input(s), out);
     return out;
   }
+  /// The body command the agent of slot `s` decides now; fails the test when there is none.
+  sim::Command act_body(int s) {
+    const sim::Commands c = act(s);
+    const sim::Command* b = body_command(c);
+    EXPECT_NE(b, nullptr) << "slot " << s;
+    return b != nullptr ? *b : sim::Command{};
+  }
   /// One cycle as the match runner plays it: every agent acts and is executed, then a step.
   void cycle() {
     for (int s = 0; s < sim::kNumPlayers; ++s) sim->execute(s, act(s));
     sim->step();
+    dirty = true;
   }
+
+  /// The own frame of slot `s` as a fresh world model builds it from the current input
+  /// (valid until the next call).
+  const agents::chaser::OwnFrame& frame(int s) {
+    frame_input_ = input(s);
+    frame_wm_ = std::make_unique<agents::world_model::WorldModel>(frame_input_.side, frame_input_.unum);
+    frame_wm_->update(frame_input_);
+    frame_ = agents::chaser::make_own_frame(frame_input_, *frame_wm_);
+    return frame_;
+  }
+
+ private:
+  bool dirty = true;
+  agents::AgentInput frame_input_;
+  std::unique_ptr<agents::world_model::WorldModel> frame_wm_;
+  agents::chaser::OwnFrame frame_;
 };
 
 }  // namespace chaser_test

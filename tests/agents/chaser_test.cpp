@@ -1,4 +1,6 @@
 // Seeded (noise-off) scenarios for the chaser's decisions, checked through the simulator.
+// The agents get the fullstate message here, so the expected values are exact; the
+// percept-only scenarios are in chaser_percept_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 namespace {
 
 using namespace chaser_test;
-using agents::chaser::make_own_frame;
 
 class ChaserTest : public ChaserFixture {
  protected:
@@ -17,13 +18,6 @@ class ChaserTest : public ChaserFixture {
   void park_others(Side side, int keep) {
     for (int unum = 1; unum <= sim::kTeamSize; ++unum)
       if (unum != keep) place(slot(side, unum), {-40.0 + 3.0 * unum, side == Side::Left ? 36.0 : -36.0});
-  }
-  const sim::Command* body_command(const sim::Commands& c) {
-    for (const auto& x : c)
-      if (x.type != sim::CommandType::TurnNeck && x.type != sim::CommandType::ChangeView &&
-          x.type != sim::CommandType::Say)
-        return &x;
-    return nullptr;
   }
 };
 
@@ -33,10 +27,11 @@ TEST_F(ChaserTest, BeforeKickOffEveryoneMovesToItsOwnHalf) {
   for (int s = 0; s < sim::kNumPlayers; ++s) place(s, {s < 11 ? -3.0 * (s + 1) : 3.0 * (s - 10), -37.0});
   for (int s = 0; s < sim::kNumPlayers; ++s) {
     const sim::Commands c = act(s);
-    ASSERT_EQ(c.size(), 1u) << s;
-    ASSERT_EQ(c[0].type, sim::CommandType::Move) << s;
+    const sim::Command* move = body_command(c);
+    ASSERT_NE(move, nullptr) << s;
+    ASSERT_EQ(move->type, sim::CommandType::Move) << s;
     const Vec2 target = agents::chaser::kick_off_position(s % 11 + 1);
-    EXPECT_EQ(Vec2(c[0].a, c[0].b), target);
+    EXPECT_EQ(Vec2(move->a, move->b), target);
     sim->execute(s, c);
   }
   // The server mirrors the right team's moves into its half (x > 0).
@@ -55,9 +50,8 @@ TEST_F(ChaserTest, KickableBallNearTheGoalIsShotIntoIt) {
     park_others(sim::opposite(side), 1);
     place(shooter, Vec2{38.0, 5.0} * sign, side == Side::Left ? 0.0 : 180.0);
     ball(Vec2{38.6, 5.0} * sign);
-    const sim::Commands c = act(shooter);
-    ASSERT_EQ(c.size(), 1u);
-    ASSERT_EQ(c[0].type, sim::CommandType::Kick);
+    const sim::Command c = act_body(shooter);
+    ASSERT_EQ(c.type, sim::CommandType::Kick);
     sim->execute(shooter, c);
     sim->step();
     // Straight on to the goal line this side attacks, inside the posts.
@@ -71,22 +65,19 @@ TEST_F(ChaserTest, KickableBallNearTheGoalIsShotIntoIt) {
 TEST_F(ChaserTest, OnlyTheFastestTeammateChasesAFreeBall) {
   make(PlayMode::PlayOn);
   ball({12.0, 10.0});
-  const auto f = make_own_frame(input(0));
   // Left 10 stands at (-0.5, 0), 16 m from (12, 10); left 11 at (-8, 6) is 20.4 m away.
   const int chaser = slot(Side::Left, 10);
-  EXPECT_EQ(agents::chaser::team_chaser(f, 0), 10);
-  const sim::Commands c = act(chaser);
-  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(agents::chaser::team_chaser(frame(0), 0), 10);
+  const sim::Command c = act_body(chaser);
   // Facing +x with the ball 38.7 degrees off: the chaser turns toward it, then runs.
-  EXPECT_EQ(c[0].type, sim::CommandType::Turn);
-  EXPECT_NEAR(c[0].a, sim::rad2deg(std::atan2(10.0, 12.5)), 1e-9);
+  EXPECT_EQ(c.type, sim::CommandType::Turn);
+  EXPECT_NEAR(c.a, sim::rad2deg(std::atan2(10.0, 12.5)), 1e-9);
   sim->execute(chaser, c);
   sim->step();
+  changed();
   const Vec2 to_ball = w().ball.pos - pl(chaser).pos;
   EXPECT_NEAR(pl(chaser).body, to_ball.th(), 1e-12);
-  const sim::Commands next = act(chaser);
-  ASSERT_EQ(next.size(), 1u);
-  EXPECT_EQ(next[0].type, sim::CommandType::Dash);
+  EXPECT_EQ(act_body(chaser).type, sim::CommandType::Dash);
 }
 
 TEST_F(ChaserTest, GoalieCatchesABallTheOpponentsPlayedInItsArea) {
@@ -96,10 +87,9 @@ TEST_F(ChaserTest, GoalieCatchesABallTheOpponentsPlayedInItsArea) {
     const int goalie = slot(side, 1);
     place(goalie, Vec2{-48.0, 0.0} * sign, side == Side::Left ? 0.0 : 180.0);
     ball(Vec2{-47.2, 0.3} * sign, Vec2{-0.5, 0.0} * sign);
-    const sim::Commands c = act(goalie);
-    ASSERT_EQ(c.size(), 1u);
-    ASSERT_EQ(c[0].type, sim::CommandType::Catch);
-    EXPECT_NEAR(c[0].a, sim::rad2deg(std::atan2(0.3, 0.8)), 1e-9);
+    const sim::Command c = act_body(goalie);
+    ASSERT_EQ(c.type, sim::CommandType::Catch);
+    EXPECT_NEAR(c.a, sim::rad2deg(std::atan2(0.3, 0.8)), 1e-9);
     sim->execute(goalie, c);
     // The referee gives the goalie's side a free kick with the ball in its hands.
     EXPECT_EQ(w().mode, sim::sided(PlayMode::FreeKick_Left, side));
@@ -112,9 +102,7 @@ TEST_F(ChaserTest, GoalieDoesNotCatchOutsideItsArea) {
   const int goalie = slot(Side::Left, 1);
   place(goalie, {-34.0, 0.0}, 0.0);
   ball({-33.2, 0.0});
-  const sim::Commands c = act(goalie);
-  ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0].type, sim::CommandType::Kick);  // cleared instead of a catch fault
+  EXPECT_EQ(act_body(goalie).type, sim::CommandType::Kick);  // cleared instead of a catch fault
 }
 
 TEST_F(ChaserTest, GoalieDoesNotCatchATeammatesPass) {
@@ -127,10 +115,9 @@ TEST_F(ChaserTest, GoalieDoesNotCatchATeammatesPass) {
   act(goalie);  // the goalie sees its teammate on the ball
   place(back, {-40.0, 10.0}, 180.0);
   ball({-47.2, 0.3}, {-0.5, 0.0});
-  const sim::Commands c = act(goalie);
-  ASSERT_EQ(c.size(), 1u);
-  EXPECT_NE(c[0].type, sim::CommandType::Catch);  // a catch would be a back pass
-  EXPECT_EQ(c[0].type, sim::CommandType::Kick);
+  const sim::Command c = act_body(goalie);
+  EXPECT_NE(c.type, sim::CommandType::Catch);  // a catch would be a back pass
+  EXPECT_EQ(c.type, sim::CommandType::Kick);
 }
 
 TEST_F(ChaserTest, SetPlaysAreTakenBeforeTheDropBallTimer) {
@@ -162,6 +149,7 @@ TEST_F(ChaserTest, SetPlaysAreTakenBeforeTheDropBallTimer) {
 TEST_F(ChaserTest, KickOffIsTakenAtOnceByTheCentreForward) {
   make(PlayMode::BeforeKickOff);
   sim->kick_off();
+  changed();
   ASSERT_EQ(w().mode, PlayMode::KickOff_Left);
   cycle();
   EXPECT_EQ(w().mode, PlayMode::PlayOn);
@@ -175,13 +163,13 @@ namespace {
 TEST_F(ChaserTest, TheCheapChaserTestAgreesWithTheFullOne) {
   make(PlayMode::BeforeKickOff);
   sim->kick_off();
+  changed();
   int checked = 0;
   for (int c = 0; c < 300; ++c) {
     for (int s = 0; s < sim::kNumPlayers; ++s) {
-      const agents::AgentInput in = input(s);
-      const auto f = make_own_frame(in);
+      const auto& f = frame(s);
       for (int excluded : {0, 10}) {
-        EXPECT_EQ(agents::chaser::is_team_chaser(f, excluded), agents::chaser::team_chaser(f, excluded) == in.unum)
+        EXPECT_EQ(agents::chaser::is_team_chaser(f, excluded), agents::chaser::team_chaser(f, excluded) == f.self_unum)
             << "cycle " << c << " slot " << s;
         ++checked;
       }

@@ -8,7 +8,6 @@ namespace {
 
 using namespace chaser_test;
 using agents::chaser::intercept;
-using agents::chaser::make_own_frame;
 using agents::chaser::predict_ball;
 using agents::chaser::reach_cycles;
 
@@ -25,8 +24,7 @@ class InterceptTest : public ChaserFixture {};
 TEST_F(InterceptTest, ReachCountsATurnAndTheRun) {
   make();
   place(slot(Side::Left, 7), {0.0, 0.0}, 0.0);
-  const agents::AgentInput in = input(slot(Side::Left, 7));
-  const auto f = make_own_frame(in);
+  const auto& f = frame(slot(Side::Left, 7));
   const auto& me = f.me();
   const auto& sp = sim->params().server;
   // Straight ahead, 10.5 m beyond a reach of 0.5: ceil(10.5 / 1.0) + 1 cycles at top speed 1.0 (0.6 / 0.6).
@@ -40,8 +38,7 @@ TEST_F(InterceptTest, MeetsARollingBallEarlierThanItStops) {
   make();
   place(slot(Side::Left, 7), {0.0, 0.0}, 90.0);
   ball({-10.0, 5.0}, {1.5, 0.0});
-  const agents::AgentInput in = input(slot(Side::Left, 7));
-  const auto f = make_own_frame(in);
+  const auto& f = frame(slot(Side::Left, 7));
   const auto it = intercept(f, f.me());
   // The ball passes 5 m in front of the player. At cycle 7 it is at x = -10 + 25·(1 - 0.94^7)
   // = -1.21, 5.14 m away and 13.6 degrees off the body: one turn and ceil(5.14 - 0.868) + 1

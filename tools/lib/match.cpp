@@ -13,7 +13,9 @@
 
 #include "agents/registry.hpp"
 #include "sim/config.hpp"
+#include "sim/perceive.hpp"
 #include "sim/rcg_writer.hpp"
+#include "tools/lib/agent_input.hpp"
 
 namespace pitch {
 namespace {
@@ -74,6 +76,14 @@ fs::path executable_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return ec ? fs::path() : exe.parent_path();
+}
+
+// The referee messages of the last step, as every enabled player heard them.
+const std::vector<sim::Hear>& referee_messages(const sim::Perception& perception, const sim::World& world) {
+  static const std::vector<sim::Hear> kNone;
+  for (int slot = 0; slot < sim::kNumPlayers; ++slot)
+    if (world.players[static_cast<std::size_t>(slot)].enabled) return perception.percept(slot).referee;
+  return kNone;
 }
 
 }  // namespace
@@ -185,14 +195,12 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
                          100000L;
   int waited_before_kick_off = 0;
   sim::Commands commands;
+  // What each player receives after each step; before the first step nothing has arrived.
+  sim::Perception perception(config.seed);
+  bool sensed = false;
   while (world.mode != sim::PlayMode::TimeOver) {
     for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
-      agents::AgentInput input;
-      input.fullstate = &world;
-      input.params = &sim.params();
-      input.types = &sim.types();
-      input.side = slot < sim::kTeamSize ? sim::Side::Left : sim::Side::Right;
-      input.unum = slot % sim::kTeamSize + 1;
+      const agents::AgentInput input = make_agent_input(sim, sensed ? &perception : nullptr, slot);
       commands.clear();
       agents_by_slot[static_cast<std::size_t>(slot)]->act(input, commands);
       sim.execute(slot, commands);
@@ -209,9 +217,12 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
     }
     sim.step();
     ++result.steps;
-    for (const sim::RefereeMessage& m : sim.take_announcements()) {
-      if (m.text == "drop_ball") ++result.drop_balls;
-      if (log && sp.record_messages) log->write_message(m.time, sim::kRcgMessageBoard, "(referee " + m.text + ")");
+    perception.sense(sim);
+    sensed = true;
+    // Perception drains the announcements; every enabled player hears all of them.
+    for (const sim::Hear& m : referee_messages(perception, world)) {
+      if (m.message == "drop_ball") ++result.drop_balls;
+      if (log && sp.record_messages) log->write_message(m.time, sim::kRcgMessageBoard, "(referee " + m.message + ")");
     }
     if (log) log->write_cycle(world, params);
     if (observer) observer(sim);

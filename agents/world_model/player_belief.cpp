@@ -1,0 +1,81 @@
+#include "agents/world_model/player_belief.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agents/world_model/seen_quantities.hpp"
+
+namespace agents::world_model {
+
+using sim::Vec2;
+
+void predict(PlayerBelief& p, double player_decay) {
+  if (!p.seen) return;
+  p.pos += p.vel;
+  p.vel *= player_decay;
+  if (p.age < kNeverSeen) ++p.age;
+  if (p.body_age < kNeverSeen) ++p.body_age;
+  p.action = 0;
+}
+
+Vec2 sighted_position(const sim::SeenObject& seen, const Pose& self, double quantize_step) {
+  const double r = seen_distance_range(seen.dist, quantize_step).mid();
+  return self.pos + Vec2::polar(r, self.head + sim::deg2rad(seen.dir));
+}
+
+void observe(PlayerBelief& p, const sim::SeenObject& seen, const Pose& self, Vec2 self_vel, double quantize_step) {
+  if (!seen.has_dist) return;
+  const double r = seen_distance_range(seen.dist, quantize_step).mid();
+  const double th = self.head + sim::deg2rad(seen.dir);
+  p.pos = self.pos + Vec2::polar(r, th);
+  if (seen.has_change) {
+    const Vec2 e = Vec2::polar(1.0, th);
+    const Vec2 n{-e.y, e.x};
+    const double radial = dist_change_ratio_range(seen.dist_change, seen.dist).mid() * r;
+    const double tangential = sim::deg2rad(seen.dir_change) * r;
+    p.vel = self_vel + e * radial + n * tangential;
+  } else {
+    p.vel = {0.0, 0.0};
+  }
+  if (seen.has_body_head) {
+    p.body = sim::normalize_angle(self.head + sim::deg2rad(seen.body_dir));
+    p.body_known = true;
+    p.body_age = 0;
+  }
+  if (seen.unum > 0) p.goalie = seen.goalie;
+  p.action = seen.action;
+  p.seen = true;
+  p.age = 0;
+}
+
+int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& taken, int skip, Vec2 at,
+                double speed, bool allow_stale, double* distance) {
+  int best = 0;
+  double best_d = 0.0;
+  int stale = 0;
+  int stale_age = -1;
+  for (int unum = 1; unum <= sim::kTeamSize; ++unum) {
+    const std::size_t i = static_cast<std::size_t>(unum - 1);
+    if (unum == skip || taken[i]) continue;
+    const PlayerBelief& p = team[i];
+    const int age = p.seen ? p.age : kNeverSeen;
+    if (age > stale_age) {
+      stale = unum;
+      stale_age = age;
+    }
+    if (!p.seen) continue;
+    // Reach since last seen, plus the sightings' own error (5% of the distance, quantization).
+    const double reach = speed * std::min(age, 30) + 2.0;
+    const double d = (p.pos - at).r();
+    if (d <= reach && (best == 0 || d < best_d)) {
+      best = unum;
+      best_d = d;
+    }
+  }
+  if (distance != nullptr) *distance = best_d;
+  if (best != 0 || !allow_stale) return best;
+  // A track seen only just now elsewhere cannot be this player.
+  return stale_age >= 5 ? stale : 0;
+}
+
+}  // namespace agents::world_model
