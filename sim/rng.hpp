@@ -11,6 +11,7 @@ namespace sim {
 /// Stream ids: each purpose draws from its own stream, seeded from (match seed, id).
 enum class StreamId : std::uint64_t {
   Physics = 1,        ///< motion/kick/tackle noise, shuffles, referee draws
+  CommandOrder = 2,   ///< the order in which the 22 players' commands reach the server each cycle
   SeeNoiseBase = 0x100,  ///< + player slot: that player's perception noise
   AgentBase = 0x200,     ///< + player slot: that agent's own sampling
 };

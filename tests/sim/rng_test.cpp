@@ -1,6 +1,10 @@
 // The seeded streams: specified output, rcss draw semantics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <vector>
+
 #include "sim/rng.hpp"
 
 namespace sim {
@@ -64,6 +68,30 @@ TEST(Rng, ShuffleIsAPermutationAndSeeded) {
   std::vector<int> sorted = v;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(sorted, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
+}
+
+}  // namespace
+}  // namespace sim
+
+namespace sim {
+namespace {
+
+// The match runner shuffles the 22 players' command order each cycle with this stream, so that
+// neither side's commands systematically act first: every slot must lead about equally often.
+TEST(Rng, ShuffleLeadsWithEverySlotEquallyOften) {
+  Rng r(2024, StreamId::CommandOrder);
+  std::array<int, 22> order{};
+  std::array<int, 22> first{};
+  const int n = 22000;
+  int left_first = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int s = 0; s < 22; ++s) order[static_cast<std::size_t>(s)] = s;
+    r.shuffle(order.begin(), order.end());
+    ++first[static_cast<std::size_t>(order[0])];
+    if (order[0] < 11) ++left_first;
+  }
+  for (int count : first) EXPECT_NEAR(count, n / 22, 4 * 31);  // sd = sqrt(1000 * 21/22) ~ 31
+  EXPECT_NEAR(left_first, n / 2, 4 * 74);                       // sd = sqrt(22000 / 4) ~ 74
 }
 
 }  // namespace

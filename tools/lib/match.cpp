@@ -194,17 +194,24 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
                                 static_cast<long>(sp.extra_half_time_cycles()) * sp.nr_extra_halfs) +
                          100000L;
   int waited_before_kick_off = 0;
-  sim::Commands commands;
+  std::array<sim::Commands, sim::kNumPlayers> commands;
+  std::array<int, sim::kNumPlayers> order{};
+  for (int slot = 0; slot < sim::kNumPlayers; ++slot) order[static_cast<std::size_t>(slot)] = slot;
+  sim::Rng order_rng(config.seed, sim::StreamId::CommandOrder);
   // What each player receives after each step; before the first step nothing has arrived.
   sim::Perception perception(config.seed);
   bool sensed = false;
   while (world.mode != sim::PlayMode::TimeOver) {
+    // Every agent decides on its own percept; then the commands reach the server in a seeded
+    // random order, as rcssserver receives its clients in an order set by timing: a fixed order
+    // would let one side's catch or kick always act first when both act in the same cycle.
     for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
       const agents::AgentInput input = make_agent_input(sim, sensed ? &perception : nullptr, slot);
-      commands.clear();
-      agents_by_slot[static_cast<std::size_t>(slot)]->act(input, commands);
-      sim.execute(slot, commands);
+      commands[static_cast<std::size_t>(slot)].clear();
+      agents_by_slot[static_cast<std::size_t>(slot)]->act(input, commands[static_cast<std::size_t>(slot)]);
     }
+    order_rng.shuffle(order.begin(), order.end());
+    for (int slot : order) sim.execute(slot, commands[static_cast<std::size_t>(slot)]);
     // rcss auto mode: kick off once kick_off_wait steps have passed in before_kick_off,
     // at time 0 and at every half boundary (spec §7.2).
     if (world.mode == sim::PlayMode::BeforeKickOff) {
