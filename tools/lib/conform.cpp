@@ -9,9 +9,11 @@
 // After each step a sim::Perception (seeded with the trace's seed) builds every player's
 // percept; its referee messages, sense_body (in the layout of the player's protocol version)
 // and hear messages are formatted and compared, text for text and in order, with the
-// sense_body and hear messages of row r+1's `received` (see messages are left out). Row 0's
-// received (the warm-up before round 0) is never compared, and the final row is reached by
-// the step of the round before it.
+// sense_body and hear messages of row r+1's `received`. Row 0's received (the warm-up before
+// round 0) is never compared, and the final row is reached by the step of the round before it.
+// The see messages (traces whose header has recorded.see) are compared by a replay of their own
+// (compare_sees, tools/lib/conform_see.hpp: its schedule needs a phase derived from the
+// recording); each see is counted in the row of the segment that owns the round before it.
 #include "tools/lib/conform.hpp"
 
 #include <algorithm>
@@ -147,13 +149,13 @@ class Comparer {
         const std::string none = "(none)";
         const std::string& a = k < ours.size() ? ours[k] : none;
         const std::string& b = k < theirs.size() ? *theirs[k] : none;
+        const std::string& any = k < ours.size() ? a : b;
+        const bool body = any.rfind("(sense_body ", 0) == 0;
+        ++(body ? s.sense_body_messages : s.hear_messages);
         if (a == b) continue;
         ++s.message_mismatches;
-        if (!s.first_message.set()) {
-          const std::string& any = k < ours.size() ? a : b;
-          const char* kind = any.rfind("(sense_body ", 0) == 0 ? ".sense_body" : ".hear";
-          s.first_message = {tp.id + kind, round, a, b, 0.0};
-        }
+        ++(body ? s.sense_body_mismatches : s.hear_mismatches);
+        if (!s.first_message.set()) s.first_message = {tp.id + (body ? ".sense_body" : ".hear"), round, a, b, 0.0};
         if (!s.first.set()) s.first = s.first_message;
       }
     }
@@ -162,7 +164,7 @@ class Comparer {
   static void finish(SegmentResult& s, double tol) {
     s.pass = s.pos <= tol && s.vel <= tol && s.angle <= tol && s.stamina <= tol && s.effort <= tol &&
              s.recovery <= tol && s.capacity <= tol && s.mode_mismatches == 0 && s.state_mismatches == 0 &&
-             s.message_mismatches == 0;
+             s.message_mismatches == 0 && s.see.messages_bad == 0;
   }
 
  private:
@@ -427,11 +429,25 @@ FileResult replay_trace(const Trace& t, const Options& options) {
     abort_note = std::string("replay aborted: ") + e.what();
   }
 
+  if (t.see_recorded && abort_note.empty()) {
+    try {
+      const SeeReport sees = compare_sees(t);
+      for (const SeeMessageResult& m : sees.messages) {
+        const int k = m.round >= 1 ? seg_of_round[static_cast<std::size_t>(m.round - 1)] : -1;
+        SegmentResult& row = t.noise ? exact : k >= 0 ? rows[static_cast<std::size_t>(k)] : exact;
+        row.see.add(m.tally);
+        if (m.tally.messages_bad > 0 && !row.first_see.set()) {
+          row.first_see = {t.players[m.player].id + ".see: " + m.why, m.round, m.ours, m.rec, 0.0};
+          if (!row.first.set()) row.first = row.first_see;
+        }
+      }
+    } catch (const std::exception& e) {
+      abort_note = std::string("see comparison aborted: ") + e.what();
+    }
+  }
   for (std::size_t k = 0; k < rows.size(); ++k) {
     SegmentResult& row = rows[k];
     Comparer::finish(row, options.tolerance);
-    // The see messages have random parts; tests/sim/see_trace_test.cpp checks them instead.
-    if (t.see_recorded) row.note = "see messages not compared here (see_trace_test)";
     if (old_protocol) row.note += std::string(row.note.empty() ? "" : "; ") + "pre-v18 player started without synch_see";
   }
   Comparer::finish(exact, options.tolerance);
@@ -526,6 +542,7 @@ struct Table {
 std::vector<std::string> segment_cells(const std::string& scenario, const SegmentResult& s, bool exact_only) {
   auto cont = [&](double v) { return exact_only ? std::string("-") : err_text(v); };
   std::string worst = worst_text(s);
+  if (s.first_see.set() && s.first.field != s.first_see.field) worst += (worst.empty() ? "" : "; ") + std::string("see wrong: ") + s.first_see.field;
   if (!s.note.empty()) worst += worst.empty() ? s.note : "; " + s.note;
   return {scenario,
           s.segment,
@@ -540,6 +557,7 @@ std::vector<std::string> segment_cells(const std::string& scenario, const Segmen
           std::to_string(s.mode_mismatches),
           std::to_string(s.state_mismatches),
           std::to_string(s.message_mismatches) + "/" + std::to_string(s.messages),
+          s.see.messages > 0 ? std::to_string(s.see.messages_bad) + "/" + std::to_string(s.see.messages) : "-",
           s.pass ? "PASS" : "FAIL",
           worst};
 }
@@ -547,6 +565,57 @@ std::vector<std::string> segment_cells(const std::string& scenario, const Segmen
 nlohmann::json field_error_json(const FieldError& f) {
   if (!f.set()) return nullptr;
   return {{"field", f.field}, {"round", f.round}, {"sim", f.sim}, {"rec", f.rec}, {"error", f.error}};
+}
+
+nlohmann::json see_json(const SeeTally& y) {
+  return {{"messages", y.messages},
+          {"identical", y.messages_exact},
+          {"random_forms", y.messages_random_only},
+          {"wrong", y.messages_bad},
+          {"entries", y.entries},
+          {"entries_identical", y.entries_exact},
+          {"entries_random_forms", y.entries_random},
+          {"entries_wrong", y.entries_bad},
+          {"forms",
+           {{"change_terms", {{"entries", y.form_change}, {"rcss_dropped", y.form_change_rcss_dropped}}},
+            {"team", {{"entries", y.form_team}, {"rcss_dropped", y.form_team_rcss_dropped}}},
+            {"unum", {{"entries", y.form_unum}, {"rcss_dropped", y.form_unum_rcss_dropped}}}}}};
+}
+
+/// The see entries by form: "13458 entries: 12461 identical, 997 in another allowed form (change
+/// terms 757: rcss dropped them 380, we did 377; ...), 0 wrong".
+std::string form_text(const SeeTally& y) {
+  auto form = [](const char* what, int n, int rcss) {
+    return std::string(what) + " " + std::to_string(n) + " (rcss dropped " + std::to_string(rcss) + ", we did " +
+           std::to_string(n - rcss) + ")";
+  };
+  return std::to_string(y.entries) + " entries: " + std::to_string(y.entries_exact) + " identical, " +
+         std::to_string(y.entries_random) + " in another allowed form: " +
+         form("change terms", y.form_change, y.form_change_rcss_dropped) + ", " +
+         form("team", y.form_team, y.form_team_rcss_dropped) + ", " + form("unum", y.form_unum, y.form_unum_rcss_dropped) +
+         "; " + std::to_string(y.entries_bad) + " wrong";
+}
+
+/// The messages of every row, by kind.
+struct MessageTotals {
+  long sense_body = 0, sense_body_bad = 0, hear = 0, hear_bad = 0;
+  SeeTally see;
+  void add(const SegmentResult& s) {
+    sense_body += s.sense_body_messages;
+    sense_body_bad += s.sense_body_mismatches;
+    hear += s.hear_messages;
+    hear_bad += s.hear_mismatches;
+    see.add(s.see);
+  }
+};
+
+MessageTotals message_totals(const std::vector<FileResult>& results) {
+  MessageTotals t;
+  for (const FileResult& f : results) {
+    for (const SegmentResult& s : f.segments) t.add(s);
+    if (f.noise) t.add(f.noise_deterministic);
+  }
+  return t;
 }
 
 nlohmann::json segment_json(const SegmentResult& s, bool exact_only) {
@@ -561,6 +630,10 @@ nlohmann::json segment_json(const SegmentResult& s, bool exact_only) {
                       {"messages", s.messages},
                       {"message_mismatches", s.message_mismatches},
                       {"first_message", field_error_json(s.first_message)},
+                      {"sense_body", {{"messages", s.sense_body_messages}, {"mismatches", s.sense_body_mismatches}}},
+                      {"hear", {{"messages", s.hear_messages}, {"mismatches", s.hear_mismatches}}},
+                      {"see", see_json(s.see)},
+                      {"first_see", field_error_json(s.first_see)},
                       {"pass", s.pass},
                       {"worst", field_error_json(s.worst)},
                       {"first", field_error_json(s.first)},
@@ -578,7 +651,7 @@ nlohmann::json segment_json(const SegmentResult& s, bool exact_only) {
 void print_table(std::ostream& out, const std::vector<FileResult>& results, bool failures_only) {
   Table det;
   det.rows.push_back({"scenario", "segment", "cycles", "pos", "vel", "angle", "stamina", "effort", "recovery",
-                      "capacity", "mode", "state", "percept", "result", "worst / note"});
+                      "capacity", "mode", "state", "percept", "see", "result", "worst / note"});
   det.details.push_back("");
   Table ks;
   ks.rows.push_back({"scenario", "field", "n", "m", "D", "D_crit", "p", "result"});
@@ -599,6 +672,10 @@ void print_table(std::ostream& out, const std::vector<FileResult>& results, bool
         detail += "    first percept mismatch: r" + std::to_string(s.first_message.round) + " " +
                   s.first_message.field + "\n      sim: " + s.first_message.sim + "\n      rec: " +
                   s.first_message.rec + "\n";
+      }
+      if (!s.pass && s.first_see.set()) {
+        detail += "    first see mismatch: r" + std::to_string(s.first_see.round) + " " + s.first_see.field +
+                  "\n      sim: " + s.first_see.sim + "\n      rec: " + s.first_see.rec + "\n";
       }
       det.details.push_back(detail);
     };
@@ -624,11 +701,26 @@ void print_table(std::ostream& out, const std::vector<FileResult>& results, bool
     out << '\n';
     ks.print(out);
   }
+  const MessageTotals mt = message_totals(results);
+  Table kinds;
+  kinds.rows.push_back({"message", "compared", "identical", "random forms", "wrong", "entries"});
+  kinds.rows.push_back({"sense_body", std::to_string(mt.sense_body), std::to_string(mt.sense_body - mt.sense_body_bad),
+                        "-", std::to_string(mt.sense_body_bad), ""});
+  kinds.rows.push_back({"hear", std::to_string(mt.hear), std::to_string(mt.hear - mt.hear_bad), "-",
+                        std::to_string(mt.hear_bad), ""});
+  const SeeTally& y = mt.see;
+  kinds.rows.push_back({"see", std::to_string(y.messages), std::to_string(y.messages_exact),
+                        std::to_string(y.messages_random_only), std::to_string(y.messages_bad),
+                        form_text(y)});
+  out << '\n';
+  kinds.print(out);
   out << '\n'
       << "conform: " << results.size() << " traces; " << seg_pass + seg_fail << " rows: " << seg_pass << " PASS, "
       << seg_fail << " FAIL";
   if (ks_pass + ks_fail > 0) out << "; " << ks_pass + ks_fail << " KS fields: " << ks_pass << " PASS, " << ks_fail << " FAIL";
   out << "; " << messages << " sense_body/hear messages compared, " << message_mismatches << " differ";
+  out << "; " << y.messages << " see messages compared: " << y.messages_exact << " identical, "
+      << y.messages_random_only << " in allowed random forms, " << y.messages_bad << " wrong";
   out << '\n';
 }
 
@@ -655,7 +747,12 @@ nlohmann::json results_json(const std::vector<FileResult>& results) {
     all = all && f.pass();
     files.push_back(std::move(j));
   }
-  return {{"pass", all}, {"files", files}};
+  const MessageTotals mt = message_totals(results);
+  nlohmann::json kinds = {
+      {"sense_body", {{"messages", mt.sense_body}, {"identical", mt.sense_body - mt.sense_body_bad}, {"wrong", mt.sense_body_bad}}},
+      {"hear", {{"messages", mt.hear}, {"identical", mt.hear - mt.hear_bad}, {"wrong", mt.hear_bad}}},
+      {"see", see_json(mt.see)}};
+  return {{"pass", all}, {"files", files}, {"messages", kinds}};
 }
 
 int run_conform(const std::vector<std::string>& paths, const Options& options, bool json, bool failures_only,

@@ -1,7 +1,8 @@
 // Conformance replay of recorded rcssserver traces: the trace's trainer and player
 // commands are replayed through sim::Simulator and every recorded state is compared with
 // the simulated one, and the percepts built after each step (sim::Perception) are written as
-// rcss text and compared with the sense_body and hear messages the clients received. One
+// rcss text and compared with the sense_body and hear messages the clients received, and every
+// recorded see message is compared with ours (tools/lib/conform_see.hpp). One
 // result row per segment; noise-on traces are compared per field with a two-sample
 // Kolmogorov–Smirnov test over their repetitions.
 #pragma once
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/lib/conform_see.hpp"
 #include "tools/lib/conform_trace.hpp"
 #include "tools/lib/ks_test.hpp"
 
@@ -44,6 +46,10 @@ struct SegmentResult {
   int messages = 0;             ///< sense_body and hear messages compared with the recorded `received`
   int message_mismatches = 0;   ///< of those, the ones whose text differs (or that only one side has)
   FieldError first_message;     ///< the first differing message: "l1.sense_body", "l2.hear"
+  int sense_body_messages = 0, sense_body_mismatches = 0;  ///< the split of messages by kind
+  int hear_messages = 0, hear_mismatches = 0;
+  SeeTally see;                 ///< see messages compared (traces with recorded.see)
+  FieldError first_see;         ///< the first wrong see: field "l1.see: distance (entry 3)"
   FieldError worst;             ///< largest continuous error over tolerance (else empty)
   FieldError first;             ///< first field over tolerance or mismatching, in replay order
   std::string note;
