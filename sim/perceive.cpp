@@ -6,6 +6,7 @@
 
 #include "sim/fullstate.hpp"
 #include "sim/hear.hpp"
+#include "sim/see.hpp"
 
 namespace sim {
 
@@ -26,7 +27,12 @@ void Perception::sense(Simulator& sim) {
     Rng& rng = see_rng_[static_cast<std::size_t>(slot)];
     p.referee.clear();
     p.hears.clear();
-    p.see.reset();
+    // Take back the last see's storage, so this cycle's see reuses its capacity.
+    See& storage = see_storage_[static_cast<std::size_t>(slot)];
+    if (p.see) {
+      std::swap(storage, *p.see);
+      p.see.reset();
+    }
     const Player& player = sim.world().players[static_cast<std::size_t>(slot)];
     if (!player.enabled) {
       p.fullstate.reset();
@@ -42,7 +48,10 @@ void Perception::sense(Simulator& sim) {
       p.fullstate.reset();
     }
     make_hears(sim, slot, say_pos, ear, rng, p.hears);
-    p.see = make_see(sim, slot, rng);
+    if (make_see_into(sim, slot, rng, storage)) {
+      p.see.emplace();
+      std::swap(*p.see, storage);
+    }
   }
 }
 

@@ -29,9 +29,12 @@ class Perception {
  private:
   std::array<Rng, kNumPlayers> see_rng_;
   std::array<Percept, kNumPlayers> percepts_;
+  /// Per player, the storage of the last see, reused so that building a see does not allocate.
+  std::array<See, kNumPlayers> see_storage_;
 };
 
 // The pieces, each in its own file; all read the post-step world.
+// (make_see allocates a fresh See; Perception uses make_see_into from sim/see.hpp with reused storage.)
 SenseBody make_sense_body(const Simulator& sim, int slot);
 /// The see message of `slot` if one is due this cycle (advances the see schedule counter).
 std::optional<See> make_see(Simulator& sim, int slot, Rng& see_rng);
