@@ -69,11 +69,13 @@ void expect_choices_consistent(const Tally& y) {
   EXPECT_NEAR(y.kept_ours, y.kept_expected, 4.0 * sd) << "our choices do not fit the model";
 }
 
-TEST(SeeTrace, V19SynchSeeObserversMatchTheServer) {
-  const FileResult r = check_file("observation.jsonl");
+// Every recorded see of `file` on its cycle, no wrong message or entry, every entry without a
+// random part identical, and random choices that fit the model.
+void expect_file_matches_server(const std::string& file, int messages, int entries) {
+  const FileResult r = check_file(file);
   EXPECT_TRUE(r.schedule_ok);
-  EXPECT_EQ(r.tally.messages, 303);
-  EXPECT_EQ(r.tally.entries, 6019);
+  EXPECT_EQ(r.tally.messages, messages);
+  EXPECT_EQ(r.tally.entries, entries);
   EXPECT_GT(r.tally.messages, 100);
   EXPECT_EQ(r.tally.messages, r.schedule_sees);
   EXPECT_EQ(r.tally.messages_bad, 0);
@@ -84,18 +86,10 @@ TEST(SeeTrace, V19SynchSeeObserversMatchTheServer) {
   expect_choices_consistent(r.tally);
 }
 
+TEST(SeeTrace, V19SynchSeeObserversMatchTheServer) { expect_file_matches_server("observation.jsonl", 303, 6019); }
+
 TEST(SeeTrace, V17ClassicObserverEveryWidthAndQualityMatchesTheServer) {
-  const FileResult r = check_file("observation_v17.jsonl");
-  EXPECT_TRUE(r.schedule_ok);
-  EXPECT_EQ(r.tally.messages, 358);
-  EXPECT_EQ(r.tally.entries, 7439);
-  EXPECT_GT(r.tally.messages, 100);
-  EXPECT_EQ(r.tally.messages, r.schedule_sees);
-  EXPECT_EQ(r.tally.messages_bad, 0);
-  EXPECT_EQ(r.tally.entries_bad, 0);
-  EXPECT_GT(r.tally.entries_exact, r.tally.entries * 3 / 4);
-  EXPECT_EQ(r.tally.entries_deterministic_exact, r.tally.entries_deterministic);
-  expect_choices_consistent(r.tally);
+  expect_file_matches_server("observation_v17.jsonl", 358, 7439);
 }
 
 }  // namespace
