@@ -118,4 +118,12 @@ concept HierarchicalDomain =
       { d.abstract_key(t, s) } -> std::convertible_to<std::uint64_t>;
     };
 
+/// Optional for a HierarchicalDomain: every abstract_key(t, ·) is below
+/// abstract_key_bound(t), so the planners' per-task caches may be dense tables indexed by
+/// the key instead of hash tables (Taxi: at most 500 keys a task).
+template <class D>
+concept HasAbstractKeyBound = requires(const D& d, TaskRef t) {
+  { d.abstract_key_bound(t) } -> std::convertible_to<std::uint64_t>;
+};
+
 }  // namespace planner
