@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   pitch::add_match_command(app);
   pitch::add_conform_command(app);
   pitch::add_bench_command(app);
+  pitch::add_batch_command(app);
+  pitch::add_merge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -17,5 +17,7 @@ inline constexpr int kExitBadInput = 2;   ///< bad config, argument, log or resu
 void add_match_command(CLI::App& app);    // tools/lib/match_command.cpp
 void add_conform_command(CLI::App& app);  // tools/lib/conform_command.cpp
 void add_bench_command(CLI::App& app);    // tools/lib/bench_command.cpp
+void add_batch_command(CLI::App& app);    // tools/lib/batch_command.cpp
+void add_merge_command(CLI::App& app);    // tools/lib/batch_command.cpp
 
 }  // namespace pitch
