@@ -22,6 +22,7 @@
 // scratch vectors (no allocation once warm), and dense per-task tables when the domain
 // bounds its abstract keys.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -71,6 +72,9 @@ class MaxqOp {
     if (options_.max_evaluations < 0) throw std::invalid_argument("maxq-op: max_evaluations must be ≥ 0");
     request_.samples = options_.completion_samples;
     request_.rng = rng_;
+    coin_ = options_.refresh_probability > 0.0;
+    // uniform01() = m·2⁻⁵³ with m = next() >> 11, so uniform01() < r ⟺ m < ⌈r·2⁵³⌉ exactly.
+    reuse_below_ = static_cast<std::uint64_t>(std::ceil((1.0 - options_.refresh_probability) * 0x1.0p53));
     const int n = domain_.num_tasks();
     depth_.assign(n, 0);
     caches_.resize(n);
@@ -91,7 +95,7 @@ class MaxqOp {
   Evaluation evaluate(TaskRef task, const State& s) {
     decision_start_ = stats_.evaluations;
     over_budget_ = false;
-    return eval(task, s, 0);
+    return eval(task, s);
   }
 
   void new_episode() {}
@@ -111,13 +115,8 @@ class MaxqOp {
   }
 
  private:
-  struct Frame {
-    std::vector<TaskRef> children;
-    std::vector<Weighted<State>> terminal;
-  };
-
-  // Every task's cache empty. With a key bound the tables become dense on first use
-  // (the bound is per task instance), otherwise they are hash tables.
+  // Every task's cache empty. With a key bound the tables become dense when the task first
+  // stores (the bound is per task instance), otherwise they are hash tables.
   void reset_caches() {
     for (auto& c : caches_) {
       if constexpr (HasAbstractKeyBound<D>)
@@ -125,29 +124,24 @@ class MaxqOp {
       else
         c.make_hashed();
     }
-    dense_ready_.assign(caches_.size(), 0);
   }
 
-  Frame& frame(int level) {
-    while (static_cast<int>(frames_.size()) <= level) frames_.push_back(std::make_unique<Frame>());
-    return *frames_[level];
-  }
-
-  TaskCache& cache_for(TaskRef task, int ti) {
+  void store(TaskCache& cache, TaskRef task, std::uint64_t key, int depth, const Evaluation& e) {
     if constexpr (HasAbstractKeyBound<D>) {
-      if (!dense_ready_[ti]) {
+      if (cache.dense() && cache.dense_bound() == 0) {
         const std::uint64_t bound = domain_.abstract_key_bound(task);
         if (bound <= kMaxDenseKeys)
-          caches_[ti].make_dense(bound);
+          cache.make_dense(bound);
         else
-          caches_[ti].make_hashed();
-        dense_ready_[ti] = 1;
+          cache.make_hashed();
       }
     }
-    return caches_[ti];
+    cache.offer(key, depth, e.value, e.action);
   }
 
-  Evaluation eval(TaskRef task, const State& s, int level) {
+  // EvaluateState checks 1–5, inline at every call site so that leaves, depth-limit
+  // returns and cache hits cost no call; only an expansion (step 6) is a call.
+  [[gnu::always_inline]] inline Evaluation eval(TaskRef task, const State& s) {
     ++stats_.evaluations;
     if (domain_.is_primitive(task)) {  // 1
       const Action a = domain_.primitive_action(task);
@@ -161,45 +155,52 @@ class MaxqOp {
     if (depth >= domain_.max_depth(task)) return {domain_.heuristic(task, s), kNoAction};  // 4
     // 5: the probe. The coin is drawn on every probe, hit or miss, as the reference does.
     const std::uint64_t key = domain_.abstract_key(task, s);
-    TaskCache& cache = cache_for(task, ti);
-    const bool reuse = options_.refresh_probability <= 0.0 || rng_->uniform01() < 1.0 - options_.refresh_probability;
-    {
-      const TaskCache::Entry& e = cache.find(key);
-      if (reuse && e.depth <= depth) {
-        ++stats_.cache_hits;
-        return {e.value, e.action};
-      }
+    const bool reuse = !coin_ || (rng_->next() >> 11) < reuse_below_;  // ⟺ uniform01() < 1 − p
+    const TaskCache::Entry& e = caches_[ti].find(key);
+    if (reuse && e.depth <= depth) {
+      ++stats_.cache_hits;
+      return {e.value, e.action};
     }
-    // 6: expand.
-    Frame& f = frame(level);
-    f.children.clear();
-    domain_.children(task, s, f.children);
+    return expand(task, ti, depth, key, s);
+  }
+
+  // Step 6: every child j (composite j already terminal in s skipped), v_j plus the
+  // completion; the first strictly greatest wins. The children and terminal states live
+  // on two shared stacks (this call's slice is popped on return): no allocation once warm.
+  [[gnu::noinline]] Evaluation expand(TaskRef task, int ti, int depth, std::uint64_t key, const State& s) {
+    const std::size_t child_begin = child_stack_.size();
+    domain_.children(task, s, child_stack_);
+    const std::size_t child_end = child_stack_.size();
     Evaluation best{-options_.infinity, kNoAction};
-    for (std::size_t c = 0; c < f.children.size(); ++c) {
-      const TaskRef child = f.children[c];
+    for (std::size_t c = child_begin; c < child_end; ++c) {
+      const TaskRef child = child_stack_[c];
       if (!domain_.is_primitive(child) && domain_.is_task_terminal(child, s)) continue;
-      Evaluation v = eval(child, s, level + 1);
-      v.value += completion(task, ti, s, child, level);
+      Evaluation v = eval(child, s);
+      v.value += completion(task, ti, s, child);
       if (v.value > best.value) best = v;
     }
-    if (!over_budget_) cache.offer(key, depth, best.value, best.action);
+    child_stack_.resize(child_begin);
+    if (!over_budget_) store(caches_[ti], task, key, depth, best);
     return best;
   }
 
   // EvaluateCompletion(i, s, child, d): Σ w(s') EvaluateState(i, s', d with d[i] + 1).
-  double completion(TaskRef task, int ti, const State& s, TaskRef child, int level) {
-    Frame& f = frame(level);
-    f.terminal.clear();
-    domain_.completion(task, s, child, request_, f.terminal);
+  double completion(TaskRef task, int ti, const State& s, TaskRef child) {
+    const std::size_t begin = terminal_stack_.size();
+    domain_.completion(task, s, child, request_, terminal_stack_);
+    const std::size_t end = terminal_stack_.size();
     const int saved = depth_[ti];
-    if (!over_budget_ && options_.max_evaluations > 0 &&
+    if (options_.max_evaluations > 0 && !over_budget_ &&
         stats_.evaluations - decision_start_ >= options_.max_evaluations)
       over_budget_ = true;
     depth_[ti] = over_budget_ ? domain_.max_depth(task) : saved + 1;
     double sum = 0.0;
-    for (std::size_t k = 0; k < f.terminal.size(); ++k)
-      sum += f.terminal[k].weight * eval(task, f.terminal[k].state, level + 1).value;
+    for (std::size_t k = begin; k < end; ++k) {
+      const Weighted<State> w = terminal_stack_[k];  // a copy: the stack may grow below
+      sum += w.weight * eval(task, w.state).value;
+    }
     depth_[ti] = saved;
+    terminal_stack_.resize(begin);
     return sum;
   }
 
@@ -211,8 +212,10 @@ class MaxqOp {
   CompletionRequest request_;
   std::vector<int> depth_;
   std::vector<TaskCache> caches_;
-  std::vector<char> dense_ready_;
-  std::vector<std::unique_ptr<Frame>> frames_;
+  std::vector<TaskRef> child_stack_;
+  std::vector<Weighted<State>> terminal_stack_;
+  bool coin_ = false;        // refresh_probability > 0: draw the coin on every probe
+  std::uint64_t reuse_below_ = 0;  // reuse when next() >> 11 is below this (uniform01() < 1 − p)
   PlannerStats stats_;
   std::int64_t decision_start_ = 0;
   bool over_budget_ = false;

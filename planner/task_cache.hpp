@@ -13,24 +13,36 @@
 
 namespace planner {
 
+/// One memo entry: the value, the first primitive action and the depth d[i] it was
+/// computed at (kEmpty: no entry; never ≤ a real depth, so it is never reused and always
+/// replaced).
+struct CacheEntry {
+  static constexpr int kEmpty = INT_MAX;
+  double value = 0.0;
+  Action action = -1;
+  int depth = kEmpty;
+};
+
 class TaskCache {
  public:
-  struct Entry {
-    double value = 0.0;
-    Action action = -1;
-    int depth = kEmpty;  ///< d[i] at computation; kEmpty: no entry (never ≤ a real depth)
-  };
-  static constexpr int kEmpty = INT_MAX;
+  using Entry = CacheEntry;
+  static constexpr int kEmpty = CacheEntry::kEmpty;
+  static constexpr CacheEntry kNone{};
 
   /// A dense table for keys 0 .. bound-1.
   void make_dense(std::uint64_t bound) {
     dense_ = true;
     table_.assign(bound, Entry{});
+    dense_size_ = bound;
     keys_.clear();
   }
+  bool dense() const { return dense_; }
+  /// Keys a dense table holds (0 for a hashed one).
+  std::uint64_t dense_bound() const { return dense_ ? dense_size_ : 0; }
   /// A hash table that grows as it fills.
   void make_hashed() {
     dense_ = false;
+    dense_size_ = 0;
     table_.assign(kInitialCapacity, Entry{});
     keys_.assign(kInitialCapacity, 0);
     used_ = 0;
@@ -46,10 +58,7 @@ class TaskCache {
 
   /// The entry of `key`, or an empty one (depth kEmpty).
   const Entry& find(std::uint64_t key) const {
-    if (dense_) {
-      check_dense(key);
-      return table_[key];
-    }
+    if (dense_) return key < dense_size_ ? table_[key] : kNone;
     const std::size_t mask = table_.size() - 1;
     for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
       if (table_[i].depth == kEmpty) return table_[i];
@@ -86,9 +95,9 @@ class TaskCache {
     return static_cast<std::size_t>(k);
   }
   void check_dense(std::uint64_t key) const {
-    if (key >= table_.size())
+    if (key >= dense_size_)
       throw std::out_of_range("task cache: abstract key " + std::to_string(key) + " not below the domain's bound " +
-                              std::to_string(table_.size()));
+                              std::to_string(dense_size_));
   }
   // The slot of key in the hashed table, claimed when new (a claimed slot always gets a
   // real depth at once: offer writes every new entry).
@@ -115,6 +124,7 @@ class TaskCache {
   }
 
   bool dense_ = true;
+  std::uint64_t dense_size_ = 0;
   std::vector<Entry> table_;
   std::vector<std::uint64_t> keys_;
   std::size_t used_ = 0;

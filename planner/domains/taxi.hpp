@@ -61,6 +61,29 @@ struct TaxiOptions {
   }
 };
 
+namespace detail {
+// The packed fields and the cell distances as tables: a load instead of divisions on
+// every planner node.
+struct DecodeTables {
+  std::array<std::uint8_t, 500> cell{}, passenger{}, destination{};
+  std::array<std::array<std::uint8_t, 25>, 25> distance{};
+};
+constexpr DecodeTables make_decode_tables() {
+  DecodeTables d;
+  for (int code = 0; code < 500; ++code) {
+    d.cell[code] = static_cast<std::uint8_t>(code % 25);
+    d.passenger[code] = static_cast<std::uint8_t>((code / 25) % 5);
+    d.destination[code] = static_cast<std::uint8_t>(code / 125);
+  }
+  for (int a = 0; a < 25; ++a)
+    for (int b = 0; b < 25; ++b) {
+      const int dx = a % 5 - b % 5, dy = a / 5 - b / 5;
+      d.distance[a][b] = static_cast<std::uint8_t>((dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy));
+    }
+  return d;
+}
+}  // namespace detail
+
 class Taxi {
  public:
   using State = TaxiState;
@@ -83,11 +106,11 @@ class Taxi {
   static State make_state(int x, int y, int passenger, int destination) {
     return State{static_cast<std::uint16_t>(x + kSize * y + kCells * passenger + kCells * 5 * destination)};
   }
-  static int cell(State s) { return s.code % kCells; }
+  static int cell(State s) { return kDecode.cell[s.code]; }
   static int x(State s) { return cell(s) % kSize; }
   static int y(State s) { return cell(s) / kSize; }
-  static int passenger(State s) { return (s.code / kCells) % (kLandmarks + 1); }
-  static int destination(State s) { return s.code / (kCells * (kLandmarks + 1)); }
+  static int passenger(State s) { return kDecode.passenger[s.code]; }
+  static int destination(State s) { return kDecode.destination[s.code]; }
   static State with_cell(State s, int c) { return State{static_cast<std::uint16_t>(s.code - cell(s) + c)}; }
   static State with_passenger(State s, int p) {
     return State{static_cast<std::uint16_t>(s.code + kCells * (p - passenger(s)))};
@@ -207,7 +230,7 @@ class Taxi {
     no_completion_model(parent, child);
   }
   /// H(i, s) of spec §3.7 (Manhattan distances, walls and noise ignored).
-  double heuristic(TaskRef t, State s) const {
+  [[gnu::always_inline]] double heuristic(TaskRef t, State s) const {
     const int c = cell(s), p = passenger(s), dest = destination(s);
     switch (t.kind) {
       case kRootTask:
@@ -251,10 +274,7 @@ class Taxi {
   }
 
   /// Manhattan distance between two cells.
-  static int distance(int a, int b) {
-    const int dx = a % kSize - b % kSize, dy = a / kSize - b / kSize;
-    return (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
-  }
+  static int distance(int a, int b) { return kDecode.distance[a][b]; }
   /// "Root", "Get", "Put", "NavR", …, "North" (the reference's task names).
   static std::string task_name(TaskRef t);
   static std::string action_name(Action a);
@@ -262,6 +282,8 @@ class Taxi {
   static std::string state_name(State s);
 
  private:
+  static constexpr detail::DecodeTables kDecode = detail::make_decode_tables();
+
   struct ChildList {
     int count;
     std::array<TaskRef, 5> task;
