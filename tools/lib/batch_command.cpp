@@ -127,7 +127,7 @@ void run_batch_command(CLI::App* cmd, BatchArgs& args) {
         std::cerr << fmt::format("pitch batch: {}: resuming: {} matches finished, {} to play\n", config.out,
                                  o.resumed, o.planned);
       const int total = static_cast<int>(shard_indices(config.run.matches, config.run.shard).size());
-      display = std::make_unique<BatchProgressDisplay>(stderr, terminal, total, o.resumed);
+      display = std::make_unique<BatchProgressDisplay>(stderr, terminal, total);
       for (const MatchRow& r : o.rows) display->count_resumed(r);
     };
     outcome = run_batch(

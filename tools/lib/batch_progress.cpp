@@ -18,8 +18,8 @@ std::string clock_text(double seconds) {
 
 }  // namespace
 
-BatchProgressDisplay::BatchProgressDisplay(std::FILE* out, bool terminal, int total, int already_done)
-    : out_(out), terminal_(terminal), total_(total), already_done_(already_done),
+BatchProgressDisplay::BatchProgressDisplay(std::FILE* out, bool terminal, int total)
+    : out_(out), terminal_(terminal), total_(total),
       start_(std::chrono::steady_clock::now()) {}
 
 void BatchProgressDisplay::count(const MatchRow& row) {
@@ -39,8 +39,8 @@ std::string BatchProgressDisplay::bar_text(int done, int total, int played, doub
   std::string bar;
   if (width > 0) {
     const int filled = total > 0 ? static_cast<int>(static_cast<long>(width) * done / total) : width;
-    bar = "[" + std::string(static_cast<std::size_t>(filled), '#') +
-          std::string(static_cast<std::size_t>(width - filled), '.') + "] ";
+    bar = fmt::format("[{}{}] ", std::string(static_cast<std::size_t>(filled), '#'),
+                      std::string(static_cast<std::size_t>(width - filled), '.'));
   }
   return fmt::format("{}{}/{}  {:.2f} matches/s  ETA {}  A W/D/L {}/{}/{}", bar, done, total, rate,
                      clock_text(eta), w, d, l);
@@ -51,7 +51,8 @@ void BatchProgressDisplay::finished(const MatchRow& row, int done) {
   ++played_;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (terminal_) {
-    std::fputs(("\r" + bar_text(done, total_, played_, elapsed, wins_, draws_, losses_, 30) + "\x1b[K").c_str(), out_);
+    std::fputs(fmt::format("\r{}\x1b[K", bar_text(done, total_, played_, elapsed, wins_, draws_, losses_, 30)).c_str(),
+               out_);
     drawn_ = true;
   } else {
     const int percent = total_ > 0 ? static_cast<int>(100L * done / total_) : 100;

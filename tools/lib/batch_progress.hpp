@@ -13,7 +13,7 @@ namespace pitch {
 
 class BatchProgressDisplay {
  public:
-  BatchProgressDisplay(std::FILE* out, bool terminal, int total, int already_done);
+  BatchProgressDisplay(std::FILE* out, bool terminal, int total);
 
   /// Counts a resumed row into W/D/L without printing.
   void count_resumed(const MatchRow& row);
@@ -32,7 +32,6 @@ class BatchProgressDisplay {
   std::FILE* out_;
   bool terminal_;
   int total_;
-  int already_done_;
   int played_ = 0;
   int wins_ = 0, draws_ = 0, losses_ = 0;
   int last_percent_ = -1;

@@ -52,7 +52,7 @@ std::string fmt_interval(const Interval& i, int digits) {
     if (std::isinf(v)) return std::string(v > 0 ? "+inf" : "-inf");
     return fmt::format("{:.{}f}", v, digits);
   };
-  return "[" + one(i.lo) + ", " + one(i.hi) + "]";
+  return fmt::format("[{}, {}]", one(i.lo), one(i.hi));
 }
 
 nlohmann::ordered_json finite_or_null(double v) {
