@@ -49,9 +49,10 @@ class MaxqOp {
     double refresh_probability = 0.1;
     /// CompletionRequest::samples for completion models that sample.
     int completion_samples = 1;
-    /// Evaluations allowed per decision; 0 = unlimited. Once spent, completions are cut
-    /// to their heuristic (as at the depth limit) and nothing more is cached this decision,
-    /// so the decision still ends with one pass down the hierarchy.
+    /// Evaluations allowed per decision; 0 = unlimited. Once spent, every completion not
+    /// yet begun is cut to its heuristic (as at the depth limit) and nothing more is cached
+    /// this decision: the nodes already open finish cheaply (a bounded overshoot, a few
+    /// hundred evaluations on Taxi) and the decision still has an action.
     std::int64_t max_evaluations = 0;
     /// The reference's `infty`: inapplicable tasks score −infinity and the max starts there.
     double infinity = 1e6;
