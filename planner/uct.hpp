@@ -12,10 +12,16 @@
 //
 // The tables Q(s,a), N(s), N(s,a) are transposition tables keyed by state_key (and by the
 // depth below the root with `key_by_depth`). reference() is the release's setting: keyed by
-// state only, kept forever, N(root) := 1 each decision, rollouts returning the
-// *undiscounted* sum. It never delivers in Taxi; corrected() is the fix documented in the
-// README (the rollout discounted like the backups, nodes keyed by depth, tables per
-// decision). Both are reachable, and every switch is independent.
+// state only, kept forever, N(root) := 1 each decision, c = 10, rollouts returning the
+// *undiscounted* sum. It never delivers in Taxi: a uniform rollout there scores about −4 a
+// step (a third of its actions are illegal Pickup/Putdown at −10), so an action's first
+// rollout lands around −80 ± 20, while every expansion replaces rollout steps by tree steps
+// near −1; the first action to be expanded keeps looking better, and c = 10 (UCB1's
+// constant for payoffs in [0, 1]) cannot pull the search off it: the tree locks onto one
+// action per state and the taxi oscillates. corrected() scales c to the range of the
+// returns (100) and discounts the rollout like the backups; with the tables kept across
+// episodes (the paper's protocol) it delivers and scores near the paper's −23. Every
+// switch is independent, so the reference stays reachable.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -48,14 +54,14 @@ struct UctOptions {
 
   /// The reference release's setting (spec §6.1).
   static UctOptions reference() { return UctOptions{}; }
-  /// A correct UCT at the reference's budget and constants: consistent discounting between
-  /// rollout and backup, a tree whose node values do not mix horizons, a fresh tree per
-  /// decision (see the README's Taxi section for the measurements behind each switch).
+  /// A correct UCT at the reference's budget, discount and depth: the exploration constant
+  /// on the scale of the returns (they span about −210 .. +20 in Taxi) and the rollout
+  /// discounted like the backups; tables as the reference keeps them (see the README's Taxi
+  /// section for the measurements behind each switch).
   static UctOptions corrected() {
     UctOptions o;
+    o.exploration = 100.0;
     o.discounted_rollout = true;
-    o.key_by_depth = true;
-    o.tables = Tables::kDecision;
     return o;
   }
 };

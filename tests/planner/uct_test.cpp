@@ -56,6 +56,13 @@ TEST(Uct, ReferenceSettingsAreTheSpecs) {
   EXPECT_TRUE(o.reset_root_count);
   EXPECT_FALSE(o.discounted_rollout);
   EXPECT_FALSE(o.key_by_depth);
+  const UctOptions c = UctOptions::corrected();  // differs only in c and the rollout's discount
+  EXPECT_EQ(c.exploration, 100.0);
+  EXPECT_TRUE(c.discounted_rollout);
+  EXPECT_EQ(c.simulations, 1024);
+  EXPECT_EQ(c.gamma, 0.95);
+  EXPECT_EQ(c.depth_limit, 20);
+  EXPECT_EQ(c.tables, UctOptions::Tables::kForever);
 }
 
 TEST(Uct, BackupIsRewardPlusDiscountedChildValue) {
