@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   pitch::add_bench_command(app);
   pitch::add_batch_command(app);
   pitch::add_merge_command(app);
+  pitch::add_report_command(app);
   pitch::add_taxi_command(app);
   try {
     app.parse(argc, argv);

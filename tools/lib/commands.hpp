@@ -19,6 +19,7 @@ void add_conform_command(CLI::App& app);  // tools/lib/conform_command.cpp
 void add_bench_command(CLI::App& app);    // tools/lib/bench_command.cpp
 void add_batch_command(CLI::App& app);    // tools/lib/batch_command.cpp
 void add_merge_command(CLI::App& app);    // tools/lib/batch_command.cpp
+void add_report_command(CLI::App& app);   // tools/lib/report_command.cpp
 void add_taxi_command(CLI::App& app);     // tools/lib/taxi_command.cpp
 
 }  // namespace pitch
