@@ -35,15 +35,23 @@ class Backend {
   /// Sets the pixels of columns [x0, x1) and rows [y0, y1) (clipped to the surface) to `c`,
   /// no blending.
   virtual void clear_rect(int x0, int y0, int x1, int y1, Color c) = 0;
-  /// Blends `count` vertices (a multiple of 3) as triangles, source-over.
-  virtual void triangles(const Vertex* v, std::size_t count) = 0;
+  /// Blends indexed triangles (three indices into `v` each), source-over.
+  virtual void triangles(const Vertex* v, std::size_t vertex_count, const std::uint32_t* index,
+                         std::size_t index_count) = 0;
+
+  /// Keeps a copy of everything drawn so far (a background that does not change between
+  /// pictures); restore_copy() puts it back, much faster than drawing it again.
+  virtual void store_copy() = 0;
+  /// Back to the stored copy; false (and nothing changes) when none was stored.
+  virtual bool restore_copy() = 0;
 
   /// The glyph atlas: a single-channel coverage texture of `size` × `size` texels, all zero.
   virtual void reset_atlas(int size) = 0;
   /// Copies `w` × `h` coverage bytes (rows top first, `pitch` bytes apart) to texel (x, y).
   virtual void upload_atlas(int x, int y, int w, int h, const std::uint8_t* data, int pitch) = 0;
-  /// Blends triangles whose colour alpha is multiplied by the atlas coverage at (u, v).
-  virtual void atlas_triangles(const Vertex* v, std::size_t count) = 0;
+  /// Blends indexed triangles whose colour alpha is multiplied by the atlas coverage at (u, v).
+  virtual void atlas_triangles(const Vertex* v, std::size_t vertex_count, const std::uint32_t* index,
+                               std::size_t index_count) = 0;
 
   /// Everything drawn so far, resolved, top row first, into `out` (resized as needed).
   virtual void read(Image& out) = 0;

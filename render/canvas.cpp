@@ -16,6 +16,10 @@ constexpr double kDeg2Rad = 3.14159265358979323846 / 180.0;
 // The radius of the polygon vertices that gives a circle's (or sector's) area with chords
 // `step` radians apart: an inscribed polygon would be short by about a third of the chord
 // error along the whole edge, which the coverage test sees.
+void send(Backend& b, const Mesh& m) {
+  b.triangles(m.vertices.data(), m.vertices.size(), m.indices.data(), m.indices.size());
+}
+
 double vertex_radius(double radius, double step) {
   const double s = std::sin(step);
   return s > 1e-12 ? radius * std::sqrt(step / s) : radius;
@@ -27,7 +31,7 @@ struct Canvas::Impl {
   TextEngine text;
   // View: pixel = ((x - x0) * sx, (y - ytop) * sy).
   double x0 = 0, ytop = 0, sx = 1, sy = 1;
-  std::vector<Vertex> tris;
+  Mesh tris;
   std::vector<Px> pts;
 
   Px px(Point p) const { return {(p.x - x0) * sx, (p.y - ytop) * sy}; }
@@ -83,7 +87,7 @@ void Canvas::clear_rect(Point a, Point b, Color c) {
 void Canvas::line(Point a, Point b, double width_px, Color c) {
   impl_->tris.clear();
   stroke({impl_->px(a), impl_->px(b)}, width_px, c, false, impl_->tris);
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::polyline(const std::vector<Point>& points, double width_px, Color c, bool closed) {
@@ -92,14 +96,14 @@ void Canvas::polyline(const std::vector<Point>& points, double width_px, Color c
   for (const Point& p : points) pts.push_back(impl_->px(p));
   impl_->tris.clear();
   stroke(pts, width_px, c, closed, impl_->tris);
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::rect(Point a, Point b, Color fill) {
   const Px p = impl_->px(a), q = impl_->px(b);
   impl_->tris.clear();
   fill_convex({{p.x, p.y}, {q.x, p.y}, {q.x, q.y}, {p.x, q.y}}, fill, impl_->tris);
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::polygon(const std::vector<Point>& points, Color fill) {
@@ -108,14 +112,14 @@ void Canvas::polygon(const std::vector<Point>& points, Color fill) {
   for (const Point& p : points) pts.push_back(impl_->px(p));
   impl_->tris.clear();
   fill_convex(pts, fill, impl_->tris);
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::mesh(const std::vector<Point>& points, const std::vector<Color>& colors) {
   if (points.size() != colors.size() || points.size() % 3 != 0)
     throw RenderError("canvas mesh: " + std::to_string(points.size()) + " points and " +
                       std::to_string(colors.size()) + " colours (need one colour per point, three points per triangle)");
-  auto& t = impl_->tris;
+  Mesh& t = impl_->tris;
   t.clear();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Px p = impl_->px(points[i]);
@@ -126,9 +130,9 @@ void Canvas::mesh(const std::vector<Point>& points, const std::vector<Color>& co
     v.g = colors[i].g;
     v.b = colors[i].b;
     v.a = colors[i].a;
-    t.push_back(v);
+    t.indices.push_back(t.add(v));
   }
-  backend_->triangles(t.data(), t.size());
+  send(*backend_, t);
 }
 
 void Canvas::disc(Point centre, double radius, Color fill) {
@@ -144,7 +148,7 @@ void Canvas::disc(Point centre, double radius, Color fill) {
   }
   impl_->tris.clear();
   fill_convex(pts, fill, impl_->tris);
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::circle(Point centre, double radius, double width_px, Color c) {
@@ -160,7 +164,7 @@ void Canvas::circle(Point centre, double radius, double width_px, Color c) {
   }
   impl_->tris.clear();
   stroke(pts, width_px, c, true, impl_->tris);
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::arc(Point centre, double radius, double from_deg, double to_deg, double width_px, Color c) {
@@ -177,7 +181,7 @@ void Canvas::arc(Point centre, double radius, double from_deg, double to_deg, do
   }
   impl_->tris.clear();
   stroke(pts, width_px, c, false, impl_->tris);
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::sector(Point centre, double radius, double from_deg, double to_deg, Color fill) {
@@ -203,7 +207,7 @@ void Canvas::sector(Point centre, double radius, double from_deg, double to_deg,
   } else {
     fill_fan(impl_->px(centre), pts, fill, impl_->tris);
   }
-  backend_->triangles(impl_->tris.data(), impl_->tris.size());
+  send(*backend_, impl_->tris);
 }
 
 void Canvas::text(Point at, const std::string& utf8, double size_px, Color c, Align align) {
@@ -219,7 +223,7 @@ void Canvas::text(Point at, const std::string& utf8, double size_px, Color c, Al
     p.x -= align == Align::Center ? w / 2.0 : w;
   }
   const std::vector<PlacedGlyph> glyphs = impl_->text.layout(utf8, size_px, bold, p.x, p.y, *backend_);
-  auto& t = impl_->tris;
+  Mesh& t = impl_->tris;
   t.clear();
   for (const PlacedGlyph& g : glyphs) {
     auto v = [&](int dx, int dy) {
@@ -235,9 +239,10 @@ void Canvas::text(Point at, const std::string& utf8, double size_px, Color c, Al
       return r;
     };
     const Vertex a = v(0, 0), b = v(g.w, 0), d = v(g.w, g.h), e = v(0, g.h);
-    t.insert(t.end(), {a, b, d, a, d, e});
+    const std::uint32_t ia = t.add(a), ib = t.add(b), id = t.add(d), ie = t.add(e);
+    t.quad(ia, ib, id, ie);
   }
-  backend_->atlas_triangles(t.data(), t.size());
+  backend_->atlas_triangles(t.vertices.data(), t.vertices.size(), t.indices.data(), t.indices.size());
 }
 
 double Canvas::text_width(const std::string& utf8, double size_px) const {
@@ -247,6 +252,9 @@ double Canvas::text_width(const std::string& utf8, double size_px) const {
 double Canvas::text_width(const std::string& utf8, double size_px, Weight weight) const {
   return impl_->text.width(utf8, size_px, weight == Weight::Bold);
 }
+
+void Canvas::store_background() { backend_->store_copy(); }
+bool Canvas::restore_background() { return backend_->restore_copy(); }
 
 Image Canvas::read() const {
   Image out;

@@ -100,6 +100,12 @@ class Canvas {
   /// What draws the pixels, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string renderer() const;
 
+  /// Keeps a copy of everything drawn so far, e.g. a background that every picture shares.
+  void store_background();
+  /// Puts the stored copy back in place of the whole canvas (much cheaper than drawing it
+  /// again); false and nothing changes when none was stored.
+  bool restore_background();
+
   /// Everything drawn so far, resolved (anti-aliased), top row first.
   Image read() const;
   /// The same into `out`, reusing its storage (frame loops).

@@ -86,6 +86,10 @@ struct MatchRenderer::Impl {
   double scale = 1.0;  // UI sizes (text, bars) relative to a 1280×832 picture
   double ppm = 10.0;
 
+  // The pitch is the same in every picture of a match: drawn once, then copied.
+  bool background_ready = false;
+  double background_goal_width = 0.0;
+
   double px(double pixels) const { return pixels * scale; }          // UI pixels
   double m(double pixels) const { return pixels * scale / ppm; }     // UI pixels as metres
   void pitch_view() { canvas.set_view(geo.metres_x0, geo.metres_y1, geo.metres_x1, geo.metres_y0); }
@@ -176,15 +180,17 @@ void MatchRenderer::Impl::draw_flags() {
 }
 
 void MatchRenderer::Impl::draw_cone(const FramePlayer& p) {
-  const double r = std::max(3.0, p.size * options.player_scale * 5.0);
+  // A translucent wedge with its two edges drawn: the view's direction and width at a
+  // glance without hiding the grass (no arc: it would double the triangles for little).
+  const double r = std::max(3.0, p.size * options.player_scale * 4.0);
   const double dir = p.head_deg(), half = p.view_width_deg / 2.0;
-  const int alpha = p.view_high ? 1 : 0;
-  canvas.sector({p.pos.x, p.pos.y}, r, dir - half, dir + half, Color{255, 255, 255, static_cast<unsigned char>(alpha ? 34 : 18)});
-  const Color edge{235, 255, 255, static_cast<unsigned char>(alpha ? 120 : 70)};
+  const bool high = p.view_high;
+  canvas.sector({p.pos.x, p.pos.y}, r, dir - half, dir + half, Color{255, 255, 255, static_cast<unsigned char>(high ? 40 : 22)});
+  const Color edge{235, 255, 255, static_cast<unsigned char>(high ? 130 : 70)};
   const double a0 = (dir - half) / kRad2Deg, a1 = (dir + half) / kRad2Deg;
-  canvas.line({p.pos.x, p.pos.y}, {p.pos.x + r * std::cos(a0), p.pos.y + r * std::sin(a0)}, px(1.0), edge);
-  canvas.line({p.pos.x, p.pos.y}, {p.pos.x + r * std::cos(a1), p.pos.y + r * std::sin(a1)}, px(1.0), edge);
-  canvas.arc({p.pos.x, p.pos.y}, r, dir - half, dir + half, px(1.0), edge);
+  canvas.polyline({{p.pos.x + r * std::cos(a0), p.pos.y + r * std::sin(a0)}, {p.pos.x, p.pos.y},
+                   {p.pos.x + r * std::cos(a1), p.pos.y + r * std::sin(a1)}},
+                  px(1.0), edge);
 }
 
 void MatchRenderer::Impl::draw_player(const FramePlayer& p) {
@@ -240,7 +246,7 @@ void MatchRenderer::Impl::draw_player(const FramePlayer& p) {
   // Stamina bar below the disc.
   if (options.stamina_bars && p.stamina_max > 0) {
     const double frac = std::clamp(p.stamina / p.stamina_max, 0.0, 1.0);
-    const double w = std::max(m(18.0), 2.0 * r), h = m(3.5);
+    const double w = std::max(m(20.0), 2.0 * r), h = m(4.0);
     const Point b0{c.x - w / 2, c.y + r + m(3.0)};
     canvas.rect(b0, {b0.x + w, b0.y + h}, Color{0, 0, 0, 170});
     const Color col = frac > 0.6 ? Color{90, 230, 90} : (frac > 0.3 ? Color{250, 210, 50} : Color{245, 70, 60});
@@ -316,7 +322,12 @@ Image MatchRenderer::draw(const Frame& frame, const std::vector<const Overlay*>&
 void MatchRenderer::draw(const Frame& frame, Image& out, const std::vector<const Overlay*>& overlays) {
   Impl& s = *impl_;
   s.pitch_view();
-  s.draw_pitch(frame);
+  if (!s.background_ready || s.background_goal_width != frame.goal_width || !s.canvas.restore_background()) {
+    s.draw_pitch(frame);
+    s.canvas.store_background();
+    s.background_ready = true;
+    s.background_goal_width = frame.goal_width;
+  }
   auto layer = [&](OverlayLayer which) {
     for (const Overlay* o : overlays) {
       if (!o || o->layer() != which) continue;

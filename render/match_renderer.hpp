@@ -59,7 +59,7 @@ struct Palette {
 
 struct MatchRenderOptions {
   CanvasOptions canvas;
-  double player_scale = 2.5;   ///< players drawn at this multiple of their true radius
+  double player_scale = 3.0;   ///< players drawn at this multiple of their true radius
   bool flags = false;          ///< draw the rcss landmark flags
   bool view_cones = true;
   int ball_trail = 10;         ///< previous ball positions drawn (needs Frame::ball_trail)

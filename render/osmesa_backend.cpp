@@ -170,21 +170,44 @@ class OsMesaBackend final : public Backend {
     glDisable(GL_SCISSOR_TEST);
   }
 
-  void triangles(const Vertex* v, std::size_t count) override {
-    if (count == 0) return;
+  // Same-size, same-format blits are plain copies in llvmpipe (no fragment shading).
+  void store_copy() override {
+    make_current();
+    flush();
+    if (!copy_fbo_) {
+      gl_.GenFramebuffers(1, &copy_fbo_);
+      gl_.GenRenderbuffers(1, &copy_rbo_);
+      attach(copy_fbo_, copy_rbo_, samples_);
+    }
+    blit(draw_fbo(), copy_fbo_);
+    has_copy_ = true;
+    check("storing a copy");
+  }
+
+  bool restore_copy() override {
+    if (!has_copy_) return false;
+    make_current();
+    pending_.clear();  // anything queued would be drawn over by the copy anyway
+    pending_index_.clear();
+    blit(copy_fbo_, draw_fbo());
+    return true;
+  }
+
+  void triangles(const Vertex* v, std::size_t nv, const std::uint32_t* index, std::size_t ni) override {
+    if (ni == 0) return;
     ensure_atlas();
     const std::size_t at = pending_.size();
-    pending_.insert(pending_.end(), v, v + count);
-    const float u = static_cast<float>(atlas_size_) + 0.5f;
+    append(v, nv, index, ni);
+    const float row = static_cast<float>(atlas_size_) + 0.5f;
     for (std::size_t i = at; i < pending_.size(); ++i) {
       pending_[i].u = 0.5f;
-      pending_[i].v = u;
+      pending_[i].v = row;
     }
   }
-  void atlas_triangles(const Vertex* v, std::size_t count) override {
-    if (count == 0) return;
+  void atlas_triangles(const Vertex* v, std::size_t nv, const std::uint32_t* index, std::size_t ni) override {
+    if (ni == 0) return;
     ensure_atlas();
-    pending_.insert(pending_.end(), v, v + count);
+    append(v, nv, index, ni);
   }
 
   void reset_atlas(int size) override {
@@ -241,6 +264,13 @@ class OsMesaBackend final : public Backend {
  private:
   GLuint draw_fbo() const { return samples_ > 0 ? fbo_[0] : fbo_[1]; }
 
+  void blit(GLuint from, GLuint to) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo());
+  }
+
   void attach(GLuint fbo, GLuint rbo, int samples) {
     gl_.BindRenderbuffer(GL_RENDERBUFFER, rbo);
     gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_, height_);
@@ -275,20 +305,29 @@ class OsMesaBackend final : public Backend {
     }
   }
 
+  void append(const Vertex* v, std::size_t nv, const std::uint32_t* index, std::size_t ni) {
+    const auto base = static_cast<std::uint32_t>(pending_.size());
+    pending_.insert(pending_.end(), v, v + nv);
+    const std::size_t at = pending_index_.size();
+    pending_index_.insert(pending_index_.end(), index, index + ni);
+    for (std::size_t i = at; i < pending_index_.size(); ++i) pending_index_[i] += base;
+  }
+
   void ensure_atlas() {
     if (atlas_size_ == 0) reset_atlas(kPlainAtlasSize);
   }
 
   void flush() {
-    if (pending_.empty()) return;
+    if (pending_index_.empty()) return;
     make_current();
     const Vertex* v = pending_.data();
     glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &v->x);
     glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v->r);
     glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &v->u);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pending_.size()));
-    // Client arrays are read during the call; the vector may be reused.
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(pending_index_.size()), GL_UNSIGNED_INT, pending_index_.data());
+    // Client arrays are read during the call; the vectors may be reused.
     pending_.clear();
+    pending_index_.clear();
   }
 
   void destroy() {
@@ -297,6 +336,8 @@ class OsMesaBackend final : public Backend {
     if (atlas_) glDeleteTextures(1, &atlas_);
     if (gl_.DeleteFramebuffers && fbo_[0]) gl_.DeleteFramebuffers(2, fbo_);
     if (gl_.DeleteRenderbuffers && rbo_[0]) gl_.DeleteRenderbuffers(2, rbo_);
+    if (copy_fbo_) gl_.DeleteFramebuffers(1, &copy_fbo_);
+    if (copy_rbo_) gl_.DeleteRenderbuffers(1, &copy_rbo_);
     std::lock_guard<std::mutex> lock(context_mutex());
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(ctx_);
@@ -311,10 +352,13 @@ class OsMesaBackend final : public Backend {
   GLuint fbo_[2] = {0, 0};
   GLuint rbo_[2] = {0, 0};
   GLuint atlas_ = 0;
+  GLuint copy_fbo_ = 0, copy_rbo_ = 0;
+  bool has_copy_ = false;
   int atlas_size_ = 0;
   std::string renderer_;
   static constexpr int kPlainAtlasSize = 4;  // until text asks for the real atlas
   std::vector<Vertex> pending_;
+  std::vector<std::uint32_t> pending_index_;
   bool ready_ = false;
 };
 

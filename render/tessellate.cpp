@@ -11,6 +11,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMiterLimit = 4.0;
+constexpr double kChordError = 0.25;  // px
+
+struct Section {
+  std::uint32_t i[4];  // vertices across a stroke: outer, core, core, outer
+};
 
 Vertex vtx(Px p, Color c, double alpha) {
   Vertex v;
@@ -23,16 +28,6 @@ Vertex vtx(Px p, Color c, double alpha) {
   return v;
 }
 
-void tri(std::vector<Vertex>& out, const Vertex& a, const Vertex& b, const Vertex& c) {
-  out.push_back(a);
-  out.push_back(b);
-  out.push_back(c);
-}
-
-void quad(std::vector<Vertex>& out, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
-  tri(out, a, b, c);
-  tri(out, a, c, d);
-}
 
 Px sub(Px a, Px b) { return {a.x - b.x, a.y - b.y}; }
 Px add(Px a, Px b) { return {a.x + b.x, a.y + b.y}; }
@@ -71,13 +66,15 @@ Px miter(Px n0, Px n1) {
 
 int circle_segments(double radius_px, double span_deg) {
   const double r = std::max(radius_px, 0.5);
-  const double step = 2.0 * std::acos(std::max(1.0 - 0.1 / r, -1.0));  // chord within 0.1 px
+  // Chords within 0.25 px of the circle: the one-pixel edge ramp hides the polygon, and the
+  // Canvas moves the vertices out so the area stays the circle's.
+  const double step = 2.0 * std::acos(std::max(1.0 - kChordError / r, -1.0));
   const int full = static_cast<int>(std::ceil(2.0 * kPi / step));
   const int n = static_cast<int>(std::ceil(std::clamp(full, 8, 512) * std::fabs(span_deg) / 360.0));
   return std::max(n, 2);
 }
 
-void fill_convex(const std::vector<Px>& points, Color c, std::vector<Vertex>& out) {
+void fill_convex(const std::vector<Px>& points, Color c, Mesh& out) {
   const std::vector<Px> p = dedupe(points, true);
   const std::size_t n = p.size();
   if (n < 3 || c.a == 0) return;
@@ -99,15 +96,18 @@ void fill_convex(const std::vector<Px>& points, Color c, std::vector<Vertex>& ou
     inner[i] = sub(p[i], mul(m, 0.5));
     outer[i] = add(p[i], mul(m, 0.5));
   }
-  const Vertex first = vtx(inner[0], c, 1.0);
-  for (std::size_t i = 1; i + 1 < n; ++i) tri(out, first, vtx(inner[i], c, 1.0), vtx(inner[i + 1], c, 1.0));
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % n;
-    quad(out, vtx(inner[i], c, 1.0), vtx(inner[j], c, 1.0), vtx(outer[j], c, 0.0), vtx(outer[i], c, 0.0));
+  const std::uint32_t in0 = static_cast<std::uint32_t>(out.vertices.size());
+  for (std::size_t i = 0; i < n; ++i) out.add(vtx(inner[i], c, 1.0));
+  const std::uint32_t out0 = static_cast<std::uint32_t>(out.vertices.size());
+  for (std::size_t i = 0; i < n; ++i) out.add(vtx(outer[i], c, 0.0));
+  for (std::uint32_t i = 1; i + 1 < n; ++i) out.tri(in0, in0 + i, in0 + i + 1);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t j = static_cast<std::uint32_t>((i + 1) % n);
+    out.quad(in0 + i, in0 + j, out0 + j, out0 + i);
   }
 }
 
-void fill_fan(Px centre, const std::vector<Px>& rim, Color c, std::vector<Vertex>& out) {
+void fill_fan(Px centre, const std::vector<Px>& rim, Color c, Mesh& out) {
   if (rim.size() < 2 || c.a == 0) return;
   // Rim vertices move 0.5 px along the radius: inner at full alpha, outer at zero.
   std::vector<Px> inner(rim.size()), outer(rim.size());
@@ -116,14 +116,18 @@ void fill_fan(Px centre, const std::vector<Px>& rim, Color c, std::vector<Vertex
     inner[i] = sub(rim[i], mul(d, 0.5));
     outer[i] = add(rim[i], mul(d, 0.5));
   }
-  const Vertex vc = vtx(centre, c, 1.0);
-  for (std::size_t i = 0; i + 1 < rim.size(); ++i) {
-    tri(out, vc, vtx(inner[i], c, 1.0), vtx(inner[i + 1], c, 1.0));
-    quad(out, vtx(inner[i], c, 1.0), vtx(inner[i + 1], c, 1.0), vtx(outer[i + 1], c, 0.0), vtx(outer[i], c, 0.0));
+  const std::uint32_t vc = out.add(vtx(centre, c, 1.0));
+  const std::uint32_t in0 = static_cast<std::uint32_t>(out.vertices.size());
+  for (const Px& q : inner) out.add(vtx(q, c, 1.0));
+  const std::uint32_t out0 = static_cast<std::uint32_t>(out.vertices.size());
+  for (const Px& q : outer) out.add(vtx(q, c, 0.0));
+  for (std::uint32_t i = 0; i + 1 < rim.size(); ++i) {
+    out.tri(vc, in0 + i, in0 + i + 1);
+    out.quad(in0 + i, in0 + i + 1, out0 + i + 1, out0 + i);
   }
 }
 
-void stroke(const std::vector<Px>& points, double width, Color c, bool closed, std::vector<Vertex>& out) {
+void stroke(const std::vector<Px>& points, double width, Color c, bool closed, Mesh& out) {
   std::vector<Px> p = dedupe(points, closed);
   if (p.size() < 2 || c.a == 0 || !(width > 0)) {
     return;
@@ -164,36 +168,31 @@ void stroke(const std::vector<Px>& points, double width, Color c, bool closed, s
     c_pts[0] = add(p[0], mul(seg_dir[0], std::min(0.5, l0 / 2)));
     c_pts[n - 1] = sub(p[n - 1], mul(seg_dir[segs - 1], std::min(0.5, l1 / 2)));
   }
-  const bool thin = width < 1.0;
-  auto section = [&](Px at, Px mv, double a, Vertex* v) {
-    v[0] = vtx(sub(at, mul(mv, edge)), c, 0.0);
-    v[1] = vtx(sub(at, mul(mv, core)), c, a);
-    v[2] = vtx(add(at, mul(mv, core)), c, a);
-    v[3] = vtx(add(at, mul(mv, edge)), c, 0.0);
+  // Thin strokes (and exactly one pixel wide) have no core: the two ramps meet at the centre.
+  const bool no_core = core <= 0.0;
+  auto section = [&](Px at, Px mv, double a) {
+    Section v;
+    v.i[0] = out.add(vtx(sub(at, mul(mv, edge)), c, 0.0));
+    v.i[1] = out.add(vtx(sub(at, mul(mv, core)), c, a));
+    v.i[2] = no_core ? v.i[1] : out.add(vtx(add(at, mul(mv, core)), c, a));
+    v.i[3] = out.add(vtx(add(at, mul(mv, edge)), c, 0.0));
+    return v;
   };
-  auto bridge = [&](const Vertex* a, const Vertex* b) {
-    quad(out, a[0], b[0], b[1], a[1]);
-    if (!thin) quad(out, a[1], b[1], b[2], a[2]);
-    quad(out, a[2], b[2], b[3], a[3]);
+  auto bridge = [&](const Section& a, const Section& b) {
+    out.quad(a.i[0], b.i[0], b.i[1], a.i[1]);
+    if (!no_core) out.quad(a.i[1], b.i[1], b.i[2], a.i[2]);
+    out.quad(a.i[2], b.i[2], b.i[3], a.i[3]);
   };
-  Vertex prev[4], cur[4];
-  section(c_pts[0], m[0], alpha, prev);
-  if (!closed) {
-    Vertex cap[4];
-    section(sub(p[0], mul(seg_dir[0], 0.5)), m[0], 0.0, cap);
-    bridge(cap, prev);
-  }
+  const Section first = section(c_pts[0], m[0], alpha);
+  Section prev = first;
+  if (!closed) bridge(section(sub(p[0], mul(seg_dir[0], 0.5)), m[0], 0.0), prev);
   for (std::size_t i = 1; i <= segs; ++i) {
     const std::size_t k = i % n;
-    section(c_pts[k], m[k], alpha, cur);
+    const Section cur = closed && k == 0 ? first : section(c_pts[k], m[k], alpha);
     bridge(prev, cur);
-    std::copy(cur, cur + 4, prev);
+    prev = cur;
   }
-  if (!closed) {
-    Vertex cap[4];
-    section(add(p[n - 1], mul(seg_dir[segs - 1], 0.5)), m[n - 1], 0.0, cap);
-    bridge(prev, cap);
-  }
+  if (!closed) bridge(prev, section(add(p[n - 1], mul(seg_dir[segs - 1], 0.5)), m[n - 1], 0.0));
 }
 
 }  // namespace render
