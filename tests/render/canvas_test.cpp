@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "render/text.hpp"
 #include "render_test_env.hpp"
 
 namespace {
@@ -292,6 +293,38 @@ TEST(Canvas, MultisamplingIsAvailable) {
   const render::Image im = c.read();
   EXPECT_EQ(pixel(im, 20, 30), kRed);
   EXPECT_EQ(pixel(im, 50, 30), kBlack);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Canvas, StoredBackgroundComesBackWhole) {
+  Canvas c(small());
+  EXPECT_FALSE(c.restore_background());  // none stored yet
+  c.clear({10, 20, 30, 255});
+  c.disc({80, 50}, 20, kRed);
+  c.store_background();
+  const render::Image want = c.read();
+  c.rect({0, 0}, {160, 100}, {0, 255, 0, 255});
+  c.text({10, 50}, "x", 20, {255, 255, 255, 255});
+  EXPECT_TRUE(c.restore_background());
+  EXPECT_EQ(c.read().rgba, want.rgba);
+  c.disc({10, 10}, 5, kBlack);  // drawing goes on over the restored copy
+  EXPECT_EQ(pixel(c.read(), 10, 10), kBlack);
+}
+
+TEST(TextDecode, Utf8CodePointsAndBadBytes) {
+  EXPECT_EQ(render::decode_utf8("a\xC3\xBC\xE2\x82\xAC\xF0\x9F\x98\x80"),
+            (std::vector<char32_t>{U'a', 0xFC, 0x20AC, 0x1F600}));
+  EXPECT_EQ(render::decode_utf8("\xFF" "b"), (std::vector<char32_t>{0xFFFD, U'b'}));
+  EXPECT_EQ(render::decode_utf8("\xC3"), (std::vector<char32_t>{0xFFFD}));       // cut short
+  EXPECT_EQ(render::decode_utf8("\xE2\x28\xA1"), (std::vector<char32_t>{0xFFFD, U'(', 0xFFFD}));
+}
+
+TEST(Canvas, NonAsciiTextHasWidth) {
+  Canvas c(small());
+  EXPECT_GT(c.text_width("Müller", 16), c.text_width("Mller", 16));
 }
 
 }  // namespace

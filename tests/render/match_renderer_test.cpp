@@ -11,6 +11,7 @@
 
 #include "render/demo_frame.hpp"
 #include "render/overlays.hpp"
+#include "sim/rcg_reader.hpp"
 #include "render_test_env.hpp"
 
 namespace {
@@ -267,6 +268,88 @@ TEST(MatchRenderer, MarksCardsConesAndStaminaChangeThePicture) {
   p.view_width_deg = 120;
   p.stamina = 1000;
   EXPECT_GT(changed(r.draw(f), plain), 5);  // the stamina bar
+}
+
+}  // namespace
+
+namespace {
+
+// Every player of a real rcssserver show line (cycle 372 of the 600-cycle helios log, the
+// picture soccerwindow2 shows as frame 400) is drawn in its colour at its place.
+TEST(MatchRenderer, DrawsTheRealServersShowLine) {
+  const sim::RcgLog log = sim::read_rcg(std::string(PITCH_TEST_DATA) + "/rcg/helios-vs-helios-600cycles.rcg.gz");
+  const sim::Params params = sim::params_from_log(log);
+  const std::vector<sim::PlayerType> types = sim::player_types_from_log(log);
+  MatchRenderOptions o = options(1280, 832);
+  o.view_cones = false;
+  MatchRenderer r(o);
+  const Frame f = render::make_frame(log.frames[400], params, types);
+  ASSERT_EQ(f.time, 372);
+  const Image im = r.draw(f);
+  const double ppm = r.geometry().pixels_per_metre(im.width);
+  int checked = 0;
+  for (const render::FramePlayer& p : f.players) {
+    ASSERT_TRUE(p.enabled);
+    bool crowded = false;  // another player's disc may cover this one
+    for (const render::FramePlayer& q : f.players)
+      if (&q != &p && std::hypot(q.pos.x - p.pos.x, q.pos.y - p.pos.y) < 3 * p.size * o.player_scale) crowded = true;
+    if (crowded) continue;
+    // Half way to the rim, behind the body direction: the team (or goalie) colour.
+    const double back = (p.body_deg + 180.0) * 3.14159265358979 / 180.0, d = 0.5 * p.size * o.player_scale;
+    const render::Point at = r.geometry().to_pixel(p.pos.x + d * std::cos(back), p.pos.y + d * std::sin(back), im.width, im.height);
+    const int side = p.side == sim::Side::Right ? 1 : 0;
+    const Color want = p.goalie ? o.palette.goalie[side] : o.palette.team[side];
+    EXPECT_TRUE(same_rgb(pixel(im, static_cast<int>(at.x), static_cast<int>(at.y)), want))
+        << (side ? "r" : "l") << p.unum << " at " << at.x << "," << at.y << " ppm " << ppm;
+    ++checked;
+  }
+  EXPECT_GE(checked, 18);
+}
+
+TEST(MatchRenderer, RepeatedFramesGiveTheSamePicture) {
+  MatchRenderer r(options(640, 416));
+  Frame a = render::kickoff_frame();
+  Frame b = a;
+  b.ball = {20, 10};
+  b.players[3].pos = {-5, -5};
+  const Image first = r.draw(a);
+  const Image other = r.draw(b);
+  EXPECT_NE(first.rgba, other.rgba);
+  EXPECT_EQ(r.draw(a).rgba, first.rgba);  // the cached pitch is restored, nothing of b stays
+  // Another goal width redraws the pitch.
+  Frame wide = a;
+  wide.goal_width = 20.0;
+  EXPECT_NE(r.draw(wide).rgba, first.rgba);
+  EXPECT_EQ(r.draw(a).rgba, first.rgba);
+}
+
+TEST(MatchRenderer, TheBallTrailFadesBehindTheBall) {
+  MatchRenderer r(options(1280, 832));
+  Frame f = empty_frame();
+  f.ball = {10, 0};
+  const Image plain = r.draw(f);
+  f.ball_trail = {{4, 0}, {6, 0}, {8, 0}};
+  const Image trail = r.draw(f);
+  auto brightness = [&](const Image& im, double x) {
+    const render::Point p = r.geometry().to_pixel(x, 0, im.width, im.height);
+    return pixel(im, static_cast<int>(p.x), static_cast<int>(p.y)).g;
+  };
+  EXPECT_GT(brightness(trail, 8), brightness(plain, 8));
+  EXPECT_GT(brightness(trail, 8), brightness(trail, 4));  // newer is brighter
+  EXPECT_GT(brightness(trail, 4), brightness(plain, 4));
+}
+
+TEST(MatchRenderer, FlagsAreDrawnWhenAsked) {
+  MatchRenderOptions o = options(1280, 832);
+  MatchRenderer plain(o);
+  o.flags = true;
+  MatchRenderer flagged(o);
+  const Frame f = empty_frame();
+  const Image a = plain.draw(f), b = flagged.draw(f);
+  // The flag "f t l 50" at (-50, -39), outside the pitch.
+  const render::Point p = flagged.geometry().to_pixel(-50, -39, 1280, 832);
+  EXPECT_NE(pixel(a, static_cast<int>(p.x), static_cast<int>(p.y)), pixel(b, static_cast<int>(p.x), static_cast<int>(p.y)));
+  EXPECT_GT(pixel(b, static_cast<int>(p.x), static_cast<int>(p.y)).r, 200);
 }
 
 }  // namespace
