@@ -21,5 +21,6 @@ void add_batch_command(CLI::App& app);    // tools/lib/batch_command.cpp
 void add_merge_command(CLI::App& app);    // tools/lib/batch_command.cpp
 void add_report_command(CLI::App& app);   // tools/lib/report_command.cpp
 void add_taxi_command(CLI::App& app);     // tools/lib/taxi_command.cpp
+void add_render_command(CLI::App& app);   // tools/lib/render_command.cpp
 
 }  // namespace pitch

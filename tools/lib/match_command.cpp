@@ -9,6 +9,7 @@
 
 #include "tools/lib/commands.hpp"
 #include "tools/lib/match.hpp"
+#include "tools/lib/match_frames.hpp"
 
 namespace pitch {
 namespace {
@@ -37,10 +38,33 @@ std::vector<std::string> collect_overrides(const std::vector<std::string>& extra
   return out;
 }
 
+// `--frames DIR --every N --snapshot T1,T2 --frame-size WxH` as frame-writer options.
+struct FrameArgs {
+  std::string dir;
+  int every = 0;
+  std::string snapshots;
+  std::string size = "1280x832";
+
+  bool wanted() const { return !dir.empty() || every != 0 || !snapshots.empty(); }
+  // Throws RenderInputError.
+  LiveFrameOptions options() const {
+    if (dir.empty()) throw RenderInputError("--every and --snapshot need --frames DIR (where the frames go)");
+    if (every < 0) throw RenderInputError("--every " + std::to_string(every) + ": expected a number of cycles >= 1");
+    LiveFrameOptions o;
+    o.dir = dir;
+    if (!snapshots.empty()) o.snapshots = parse_cycle_list(snapshots, "--snapshot");
+    // --frames alone: a frame every cycle.
+    o.every = every > 0 ? every : (o.snapshots.empty() ? 1 : 0);
+    o.size = parse_size(size, "--frame-size");
+    return o;
+  }
+};
+
 }  // namespace
 
 void add_match_command(CLI::App& app) {
   auto config = std::make_shared<MatchConfig>();
+  auto frames = std::make_shared<FrameArgs>();
   CLI::App* cmd = app.add_subcommand(
       "match", "Play one match in process and write its rcg game log.\n"
                "Parameters are overridden as rcssserver allows: server::half_time=30 or --server::half_time=30.");
@@ -57,17 +81,46 @@ void add_match_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--right-types", config->right_types, "right player types, as --left-types")
       ->capture_default_str();
+  cmd->add_option("--frames", frames->dir, "write PNG frames of the match to this directory while it plays");
+  cmd->add_option("--every", frames->every, "a frame every N cycles (default with --frames alone: 1)");
+  cmd->add_option("--snapshot", frames->snapshots, "frames at these cycles, e.g. 1500,3000");
+  cmd->add_option("--frame-size", frames->size, "frame size WIDTHxHEIGHT in pixels")->capture_default_str();
   cmd->allow_extras();
-  cmd->callback([cmd, config] {
+  cmd->callback([cmd, config, frames] {
     try {
       config->overrides = collect_overrides(cmd->remaining());
     } catch (const CLI::ValidationError& e) {
       std::cerr << "pitch match: " << e.what() << " (expected server::name=value or player::name=value)\n";
       throw CLI::RuntimeError(kExitBadInput);
     }
+    std::unique_ptr<LiveFrameWriter> writer;
     try {
-      const MatchResult result = run_match(*config);
+      if (frames->wanted()) writer = std::make_unique<LiveFrameWriter>(frames->options());
+    } catch (const RenderInputError& e) {
+      std::cerr << "pitch match: " << e.what() << "\n";
+      throw CLI::RuntimeError(kExitBadInput);
+    } catch (const std::exception& e) {
+      std::cerr << "pitch match: failed: " << e.what() << "\n";
+      throw CLI::RuntimeError(kExitFail);
+    }
+    try {
+      StepObserver observer;
+      if (writer) observer = [&writer](const sim::Simulator& s) { writer->observe(s); };
+      const MatchResult result = run_match(*config, observer);
       std::cout << format_result_line(result) << std::endl;
+      if (writer) {
+        std::cout << "frames: " << writer->written().size() << " PNG files in " << frames->dir << std::endl;
+        const std::vector<int> missed = writer->missed_snapshots();
+        if (!missed.empty()) {
+          std::string list;
+          for (int t : missed) list += (list.empty() ? "" : ",") + std::to_string(t);
+          std::cerr << "pitch match: --snapshot " << list << ": the match ended at cycle " << result.cycles
+                    << " without reaching " << (missed.size() == 1 ? "it" : "them") << "\n";
+          throw CLI::RuntimeError(kExitBadInput);
+        }
+      }
+    } catch (const CLI::RuntimeError&) {
+      throw;
     } catch (const MatchInputError& e) {
       std::cerr << "pitch match: " << e.what() << "\n";
       throw CLI::RuntimeError(kExitBadInput);

@@ -1,0 +1,55 @@
+#include "tools/lib/match_frames.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "render/frame.hpp"
+
+namespace pitch {
+
+namespace fs = std::filesystem;
+
+LiveFrameWriter::LiveFrameWriter(const LiveFrameOptions& options)
+    : options_(options), snapshot_done_(options.snapshots.size(), false) {
+  if (options_.every < 0) throw RenderInputError("--every " + std::to_string(options_.every) + ": expected cycles >= 1");
+  std::error_code ec;
+  fs::create_directories(options_.dir, ec);
+  if (ec || !fs::is_directory(options_.dir))
+    throw RenderInputError("--frames " + options_.dir + ": cannot create the directory" +
+                           (ec ? ": " + ec.message() : std::string(" (a file is in the way)")));
+  render::MatchRenderOptions ro;
+  ro.canvas.width = options_.size.width;
+  ro.canvas.height = options_.size.height;
+  renderer_ = std::make_unique<render::MatchRenderer>(ro);
+}
+
+LiveFrameWriter::~LiveFrameWriter() = default;
+
+bool LiveFrameWriter::wanted(int time) const {
+  if (options_.every > 0 && time % options_.every == 0) return true;
+  return std::binary_search(options_.snapshots.begin(), options_.snapshots.end(), time);
+}
+
+void LiveFrameWriter::observe(const sim::Simulator& simulator) {
+  const sim::World& world = simulator.world();
+  // Every step feeds the trail, drawn or not, so a frame's trail is the ball's last cycles.
+  render::Frame frame = render::make_frame(world, simulator.params(), simulator.types());
+  trail_.apply(frame);
+  if (world.time == last_time_) return;  // a stoppage repeat of a cycle already seen
+  last_time_ = world.time;
+  if (!wanted(world.time)) return;
+  const std::string file = (fs::path(options_.dir) / frame_file_name(world.time, 0)).string();
+  render::write_png(file, renderer_->draw(frame));
+  written_.push_back(file);
+  for (std::size_t k = 0; k < options_.snapshots.size(); ++k)
+    if (options_.snapshots[k] == world.time) snapshot_done_[k] = true;
+}
+
+std::vector<int> LiveFrameWriter::missed_snapshots() const {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < options_.snapshots.size(); ++k)
+    if (!snapshot_done_[k]) out.push_back(options_.snapshots[k]);
+  return out;
+}
+
+}  // namespace pitch
