@@ -37,14 +37,14 @@ Color mix(Color a, Color b, double t) {
   return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b), m(a.a, b.a)};
 }
 
-std::string mode_text(const Frame& f) {
-  std::string s(sim::playmode_name(f.mode));
-  return s;
-}
+std::string mode_text(const Frame& f) { return std::string(sim::playmode_name(f.mode)); }
 
 std::string time_text(const Frame& f) {
   std::string s = std::to_string(f.time);
-  if (f.stoppage > 0) s += "+" + std::to_string(f.stoppage);
+  if (f.stoppage > 0) {
+    s.push_back('+');
+    s += std::to_string(f.stoppage);
+  }
   return s;
 }
 
@@ -92,6 +92,8 @@ struct MatchRenderer::Impl {
 
   double px(double pixels) const { return pixels * scale; }          // UI pixels
   double m(double pixels) const { return pixels * scale / ppm; }     // UI pixels as metres
+  // Pitch lines: about their true 12 cm where that is wide, never thinner than 1.5 UI pixels.
+  double line_width() const { return std::max(std::max(1.0, px(1.5)), 0.108 * ppm); }
   void pitch_view() { canvas.set_view(geo.metres_x0, geo.metres_y1, geo.metres_x1, geo.metres_y0); }
 
   void draw_pitch(const Frame& f);
@@ -116,7 +118,7 @@ void MatchRenderer::Impl::draw_pitch(const Frame& f) {
     canvas.clear_rect({x, top}, {x + kStripe, bottom}, pal.grass_stripe);
   }
 
-  const double lw = std::max(1.5, 0.12 * ppm * 0.9);  // rcss lines are 12 cm wide; never thinner than 1.5 px
+  const double lw = line_width();
   const Color lc = pal.lines;
   canvas.polyline({{-kHalfLength, -kHalfWidth}, {kHalfLength, -kHalfWidth}, {kHalfLength, kHalfWidth},
                    {-kHalfLength, kHalfWidth}},
@@ -158,7 +160,7 @@ void MatchRenderer::Impl::draw_goal(double s, double goal_width) {
     const double y = -hw + goal_width * k / 8.0;
     canvas.line({gx, y}, {back, y}, 1.0, net);
   }
-  const double lw = std::max(1.5, 0.12 * ppm * 0.9);
+  const double lw = line_width();
   canvas.polyline({{gx, -hw}, {back, -hw}, {back, hw}, {gx, hw}}, lw, pal.lines);
   // Posts at their true place, drawn large enough to see.
   const double post_r = std::max(g::kGoalPostRadius, 2.5 / ppm);
@@ -293,7 +295,11 @@ void MatchRenderer::Impl::draw_score_bar(const Frame& f) {
   auto name = [&](int i) { return f.team_names[i].empty() ? std::string(i == 0 ? "left" : "right") : f.team_names[i]; };
   auto score = [&](int i) {
     std::string s = std::to_string(f.score[i]);
-    if (f.has_penalties) s += " (" + std::to_string(f.pen_score[i]) + ")";
+    if (f.has_penalties) {
+      s += " (";
+      s += std::to_string(f.pen_score[i]);
+      s.push_back(')');
+    }
     return s;
   };
   canvas.text({pad, base}, name(0), text, pal.team_text[0], Align::Left, Weight::Bold);

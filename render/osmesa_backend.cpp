@@ -130,6 +130,9 @@ class OsMesaBackend final : public Backend {
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
       check("setting up");
       ready_ = true;
+      // Leave nothing current: a canvas made on one thread and handed to a worker must not
+      // stay current here as well (the first call on the worker makes it current there).
+      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     } catch (...) {
       destroy();
       throw;

@@ -328,3 +328,24 @@ TEST(Canvas, NonAsciiTextHasWidth) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Canvas, CanvasesMadeHereDrawOnWorkerThreads) {
+  Canvas single(small());
+  scene(single);
+  const render::Image expect = single.read();
+  std::vector<std::unique_ptr<Canvas>> canvases;
+  for (int t = 0; t < 3; ++t) canvases.push_back(std::make_unique<Canvas>(small()));
+  std::vector<render::Image> got(canvases.size());
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < canvases.size(); ++t)
+    threads.emplace_back([&, t] {
+      scene(*canvases[t]);
+      got[t] = canvases[t]->read();
+    });
+  for (auto& th : threads) th.join();
+  for (const auto& im : got) EXPECT_EQ(im.rgba, expect.rgba);
+}
+
+}  // namespace
