@@ -101,6 +101,7 @@ struct MatchRenderer::Impl {
   void draw_flags();
   void draw_cone(const FramePlayer& p);
   void draw_player(const FramePlayer& p);
+  void draw_label(const FramePlayer& p);  // number and cards, over every disc
   void draw_ball(const Frame& f);
   void draw_score_bar(const Frame& f);
 };
@@ -200,7 +201,6 @@ void MatchRenderer::Impl::draw_player(const FramePlayer& p) {
   const int side = p.side == sim::Side::Right ? 1 : 0;
   const Point c{p.pos.x, p.pos.y};
   const double r = p.size * options.player_scale;
-  const double rp = r * ppm;  // radius in pixels
 
   if (options.kickable_areas) canvas.circle(c, p.kickable_area, px(1.0), Color{255, 255, 255, 60});
 
@@ -229,6 +229,23 @@ void MatchRenderer::Impl::draw_player(const FramePlayer& p) {
               pal.outline);
   canvas.disc(c, std::max(m(1.5), r * 0.18), pal.outline);
 
+  // Stamina bar below the disc.
+  if (options.stamina_bars && p.stamina_max > 0) {
+    const double frac = std::clamp(p.stamina / p.stamina_max, 0.0, 1.0);
+    const double w = std::max(m(20.0), 2.0 * r), h = m(4.0);
+    const Point b0{c.x - w / 2, c.y + r + m(3.0)};
+    canvas.rect(b0, {b0.x + w, b0.y + h}, Color{0, 0, 0, 170});
+    const Color col = frac > 0.6 ? Color{90, 230, 90} : (frac > 0.3 ? Color{250, 210, 50} : Color{245, 70, 60});
+    if (frac > 0) canvas.rect({b0.x + m(0.75), b0.y + m(0.75)}, {b0.x + m(0.75) + (w - m(1.5)) * frac, b0.y + h - m(0.75)}, col);
+  }
+  // The arm: a thin line to the pointed spot.
+  if (p.pointing) canvas.line(c, {p.point_to.x, p.point_to.y}, px(1.0), with_alpha(body, 150));
+}
+
+void MatchRenderer::Impl::draw_label(const FramePlayer& p) {
+  const Palette& pal = options.palette;
+  const Point c{p.pos.x, p.pos.y};
+  const double r = p.size * options.player_scale;
   // Uniform number to the upper right, with a shadow for contrast on any background.
   const double size = std::max(8.0, px(13.0));
   const Point at{c.x + r + m(2.0), c.y - m(2.0)};
@@ -244,19 +261,6 @@ void MatchRenderer::Impl::draw_player(const FramePlayer& p) {
     canvas.polyline({k0, {k0.x + m(6.0), k0.y}, {k0.x + m(6.0), k0.y + m(8.5)}, {k0.x, k0.y + m(8.5)}}, 1.0,
                     pal.outline, true);
   }
-
-  // Stamina bar below the disc.
-  if (options.stamina_bars && p.stamina_max > 0) {
-    const double frac = std::clamp(p.stamina / p.stamina_max, 0.0, 1.0);
-    const double w = std::max(m(20.0), 2.0 * r), h = m(4.0);
-    const Point b0{c.x - w / 2, c.y + r + m(3.0)};
-    canvas.rect(b0, {b0.x + w, b0.y + h}, Color{0, 0, 0, 170});
-    const Color col = frac > 0.6 ? Color{90, 230, 90} : (frac > 0.3 ? Color{250, 210, 50} : Color{245, 70, 60});
-    if (frac > 0) canvas.rect({b0.x + m(0.75), b0.y + m(0.75)}, {b0.x + m(0.75) + (w - m(1.5)) * frac, b0.y + h - m(0.75)}, col);
-  }
-  // The arm: a thin line to the pointed spot.
-  if (p.pointing) canvas.line(c, {p.point_to.x, p.point_to.y}, px(1.0), with_alpha(body, 150));
-  (void)rp;
 }
 
 void MatchRenderer::Impl::draw_ball(const Frame& f) {
@@ -348,6 +352,8 @@ void MatchRenderer::draw(const Frame& frame, Image& out, const std::vector<const
       if (p.enabled) s.draw_cone(p);
   for (const FramePlayer& p : frame.players)
     if (p.enabled) s.draw_player(p);
+  for (const FramePlayer& p : frame.players)
+    if (p.enabled) s.draw_label(p);
   s.draw_ball(frame);
   layer(OverlayLayer::AbovePlayers);
   s.draw_score_bar(frame);

@@ -66,8 +66,9 @@ Box find(const Image& im, Color c, int x0 = 0, int y0 = 0, int x1 = -1, int y1 =
 
 // Golden image: the kick-off picture at 640×416. Tolerance: every channel of at least
 // 99.95% of the pixels within 2 of the stored picture, and no channel anywhere off by more
-// than 48 (a glyph or edge pixel rounding differently on another CPU's llvmpipe code path).
-// On this build it is exact. PITCH_UPDATE_GOLDEN=1 rewrites the stored picture.
+// than 48 (room for a glyph edge of another FreeType build). Measured: llvmpipe is exact
+// with 256- and 128-bit vectors (LP_NATIVE_VECTOR_WIDTH=128); softpipe differs by at most 2
+// on 2.9% of the pixels. PITCH_UPDATE_GOLDEN=1 rewrites the stored picture.
 TEST(MatchRenderer, KickOffMatchesTheGoldenImage) {
   MatchRenderer r(options(640, 416));
   const Image im = r.draw(render::kickoff_frame());
