@@ -34,9 +34,25 @@ sim::RcgFrame frame(int time, int stoppage, PlayMode mode, int left = 0, int rig
   return f;
 }
 
+std::vector<int> boundaries_of(const sim::RcgLog& log) {
+  return pitch::half_boundaries(sim::params_from_log(log).server);
+}
+
+TEST(SheetMoments, HalfBoundaries) {
+  EXPECT_EQ(pitch::half_boundaries(sim::Params{}.server), (std::vector<int>{3000, 6000, 7000, 8000}));
+  // The 600-cycle log was played with half_time 30 s and no extra halves.
+  EXPECT_EQ(boundaries_of(real_log()), (std::vector<int>{300, 600}));
+  sim::Params p;
+  p.server.half_time = -1;
+  EXPECT_TRUE(pitch::half_boundaries(p.server).empty());
+  p.server.half_time = 10;
+  p.server.nr_extra_halfs = 0;
+  EXPECT_EQ(pitch::half_boundaries(p.server), (std::vector<int>{100, 200}));
+}
+
 TEST(SheetMoments, RealLogKickOffsAndHalfEnds) {
   const sim::RcgLog& log = real_log();
-  const std::vector<Moment> m = pitch::sheet_moments(log.frames);
+  const std::vector<Moment> m = pitch::sheet_moments(log.frames, boundaries_of(log));
   ASSERT_EQ(m.size(), 4u);
   // The log starts at the kick-off of cycle 1; the first half's last show line is 299
   // (rcssserver writes no show line at 300), the second half kicks off at 301, and
@@ -82,7 +98,8 @@ TEST(SheetMoments, GoalsKickOffsAndHalvesOfASyntheticLog) {
       frame(10, 0, PlayMode::PlayOn, 1, 1),          // 15: the second half's last frame
       frame(11, 0, PlayMode::TimeOver, 1, 1),        // 16
   };
-  const std::vector<Moment> m = pitch::sheet_moments(f);
+  const std::vector<Moment> m = pitch::sheet_moments(f, {6, 10});
+  EXPECT_EQ(pitch::sheet_moments(f, {}), m);  // the breaks alone say it here
   const std::vector<Moment> expected = {
       {1, MomentKind::KickOff, Side::Left, 1},  {4, MomentKind::Goal, Side::Left, 1},
       {6, MomentKind::KickOff, Side::Right, 1}, {9, MomentKind::HalfEnd, Side::Neutral, 1},
@@ -106,9 +123,9 @@ TEST(SheetMoments, HalfEndIntoKickOffAndACutLog) {
                                         {2, MomentKind::HalfEnd, Side::Neutral, 1},
                                         {3, MomentKind::KickOff, Side::Right, 2},
                                         {5, MomentKind::LogEnd, Side::Neutral, 2}};
-  EXPECT_EQ(pitch::sheet_moments(f), expected);
+  EXPECT_EQ(pitch::sheet_moments(f, {3, 6}), expected);
   EXPECT_EQ(pitch::moment_label(expected[3], f[5]), "cycle 6 \u00b7 log ends \u00b7 0-0");
-  EXPECT_TRUE(pitch::sheet_moments({}).empty());
+  EXPECT_TRUE(pitch::sheet_moments({}, {3000}).empty());
   // A goal in the last cycle of the half (pitch log, seed 5): its kick-off is the half's
   // last frame, the other side kicks off the second half.
   const std::vector<sim::RcgFrame> late = {
@@ -120,7 +137,20 @@ TEST(SheetMoments, HalfEndIntoKickOffAndACutLog) {
                                              {3, MomentKind::HalfEnd, Side::Neutral, 1},
                                              {4, MomentKind::KickOff, Side::Right, 2},
                                              {5, MomentKind::LogEnd, Side::Neutral, 2}};
-  EXPECT_EQ(pitch::sheet_moments(late), late_expected);
+  EXPECT_EQ(pitch::sheet_moments(late, {100, 200}), late_expected);
+  // The real full match: a goal at 2975, its kick-off waits from 2976 to 3032, across the
+  // half time (no show line at 3000): the half still ends at 2999 and the second half's
+  // kick-off is a moment though the mode never changed.
+  const std::vector<sim::RcgFrame> across = {
+      frame(2975, 0, PlayMode::AfterGoal_Left, 2), frame(2976, 0, PlayMode::KickOff_Right, 2),
+      frame(2999, 0, PlayMode::KickOff_Right, 2),  frame(3001, 0, PlayMode::KickOff_Right, 2),
+      frame(3032, 0, PlayMode::PlayOn, 2)};
+  const std::vector<Moment> across_expected = {{0, MomentKind::Goal, Side::Left, 1},
+                                               {1, MomentKind::KickOff, Side::Right, 1},
+                                               {2, MomentKind::HalfEnd, Side::Neutral, 1},
+                                               {3, MomentKind::KickOff, Side::Right, 2},
+                                               {4, MomentKind::LogEnd, Side::Neutral, 2}};
+  EXPECT_EQ(pitch::sheet_moments(across, {3000, 6000}), across_expected);
   // Unnamed teams are called by their side; a shoot-out adds its score.
   sim::RcgFrame g = frame(9, 0, PlayMode::AfterGoal_Right, 0, 2);
   g.team_names = {"", ""};
@@ -129,11 +159,38 @@ TEST(SheetMoments, HalfEndIntoKickOffAndACutLog) {
   EXPECT_EQ(pitch::moment_label({0, MomentKind::Goal, Side::Right, 5}, g), "cycle 9 \u00b7 goal right \u00b7 0-2 (pen 3-4)");
 }
 
+// The real full match (5-2): 7 goals, 9 kick-offs, 2 half ends, in play order.
+TEST(SheetMoments, RealFullMatch) {
+  const sim::RcgLog log = sim::read_rcg(std::string(PITCH_TEST_DATA) + "/rcg/helios-vs-helios-full.rcg.gz");
+  const std::vector<Moment> m = pitch::sheet_moments(log.frames, boundaries_of(log));
+  std::string got;
+  for (const Moment& x : m) got += pitch::moment_label(x, log.frames[x.frame]) + "\n";
+  EXPECT_EQ(got,
+            "cycle 1 \u00b7 kick-off HELIOS_L \u00b7 0-0\n"
+            "cycle 2252 \u00b7 goal HELIOS_L \u00b7 1-0\n"
+            "cycle 2253 \u00b7 kick-off HELIOS_R \u00b7 1-0\n"
+            "cycle 2975 \u00b7 goal HELIOS_L \u00b7 2-0\n"
+            "cycle 2976 \u00b7 kick-off HELIOS_R \u00b7 2-0\n"
+            "cycle 2999 \u00b7 end of half 1 \u00b7 2-0\n"
+            "cycle 3001 \u00b7 kick-off HELIOS_R \u00b7 2-0\n"
+            "cycle 3143 \u00b7 goal HELIOS_R \u00b7 2-1\n"
+            "cycle 3144 \u00b7 kick-off HELIOS_L \u00b7 2-1\n"
+            "cycle 3500 \u00b7 goal HELIOS_L \u00b7 3-1\n"
+            "cycle 3501 \u00b7 kick-off HELIOS_R \u00b7 3-1\n"
+            "cycle 4549 \u00b7 goal HELIOS_L \u00b7 4-1\n"
+            "cycle 4550 \u00b7 kick-off HELIOS_R \u00b7 4-1\n"
+            "cycle 4810 \u00b7 goal HELIOS_L \u00b7 5-1\n"
+            "cycle 4811 \u00b7 kick-off HELIOS_R \u00b7 5-1\n"
+            "cycle 5306 \u00b7 goal HELIOS_R \u00b7 5-2\n"
+            "cycle 5307 \u00b7 kick-off HELIOS_L \u00b7 5-2\n"
+            "cycle 5999 \u00b7 end of half 2 \u00b7 5-2\n");
+}
+
 // The sheet: one row of four cells for the real log; each cell holds exactly the picture
 // the match renderer draws of that moment, on the sheet's background.
 TEST(ContactSheet, CellsHoldTheMomentsPictures) {
   const sim::RcgLog& log = real_log();
-  const std::vector<Moment> m = pitch::sheet_moments(log.frames);
+  const std::vector<Moment> m = pitch::sheet_moments(log.frames, boundaries_of(log));
   pitch::SheetOptions so;
   so.thumbnail = {240, 156};
   so.columns = 3;

@@ -175,7 +175,7 @@ RenderLogReport render_log(const RenderLogOptions& o, std::ostream& messages) {
       if (!o.cycles_given || (log.frames[i].time >= o.cycles.first && log.frames[i].time <= o.cycles.last))
         span.push_back(i);
     std::vector<Moment> moments;
-    for (const Moment& m : sheet_moments(log.frames))
+    for (const Moment& m : sheet_moments(log.frames, half_boundaries(frames.params().server)))
       if (std::binary_search(span.begin(), span.end(), m.frame)) moments.push_back(m);
     if (moments.empty())
       throw RenderInputError("--sheet: cycles " + std::to_string(log.frames[span.front()].time) + " to " +

@@ -31,25 +31,47 @@ const std::string& team_name(const sim::RcgFrame& f, sim::Side side) {
 
 }  // namespace
 
-std::vector<Moment> sheet_moments(const std::vector<sim::RcgFrame>& frames) {
+std::vector<int> half_boundaries(const sim::ServerParams& sp) {
+  std::vector<int> out;
+  const int half = sp.half_time_cycles();
+  if (half <= 0) return out;
+  for (int k = 1; k <= sp.nr_normal_halfs; ++k) out.push_back(half * k);
+  const int normal = half * std::max(0, sp.nr_normal_halfs);
+  const int extra = sp.extra_half_time_cycles();
+  if (extra > 0)
+    for (int k = 1; k <= sp.nr_extra_halfs; ++k) out.push_back(normal + extra * k);
+  return out;
+}
+
+std::vector<Moment> sheet_moments(const std::vector<sim::RcgFrame>& frames, const std::vector<int>& boundaries) {
+  const std::size_t n = frames.size();
+  // Which frames end a half.
+  std::vector<bool> half_end(n, false);
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    if (!is_break(frames[i].mode) && is_break(frames[i + 1].mode)) half_end[i] = true;
+  for (int b : boundaries) {
+    // The last frame in play at or before b, when the log goes on past b.
+    std::size_t last = n;
+    bool past = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (frames[i].time > b) {
+        past = true;
+        break;
+      }
+      if (!is_break(frames[i].mode)) last = i;
+    }
+    if (past && last < n) half_end[last] = true;
+  }
+
   std::vector<Moment> out;
   int half = 1;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const PlayMode mode = frames[i].mode;
-    const bool mode_starts = i == 0 || frames[i - 1].mode != mode;
+    const bool mode_starts = i == 0 || frames[i - 1].mode != mode || half_end[i - 1];
     if (mode_starts && is_kick_off(mode)) out.push_back({i, MomentKind::KickOff, side_of(mode), half});
     if (mode_starts && is_goal(mode)) out.push_back({i, MomentKind::Goal, side_of(mode), half});
-    if (is_break(mode)) continue;
-    if (i + 1 < frames.size()) {
-      // Time stands still from a goal to its kick-off, so a kick-off that follows no goal
-      // starts a new half, and so does one that follows the other side's kick-off (a goal
-      // in the half's last cycle: its kick-off is still pending when the half ends).
-      const PlayMode next = frames[i + 1].mode;
-      const bool half_over = is_break(next) || (is_kick_off(next) && next != mode && !is_goal(mode));
-      if (half_over) out.push_back({i, MomentKind::HalfEnd, sim::Side::Neutral, half++});
-    } else {
-      out.push_back({i, MomentKind::LogEnd, sim::Side::Neutral, half});
-    }
+    if (half_end[i]) out.push_back({i, MomentKind::HalfEnd, sim::Side::Neutral, half++});
+    else if (i + 1 == n && !is_break(mode)) out.push_back({i, MomentKind::LogEnd, sim::Side::Neutral, half});
   }
   return out;
 }

@@ -29,11 +29,18 @@ struct Moment {
   friend bool operator==(const Moment&, const Moment&) = default;
 };
 
-/// The moments of `frames` (a log's frames in order), in play order. A half ends where
-/// the next frame is a break (before_kick_off, first_half_over, time_over) or a kick-off
-/// that no goal called (a goal's kick-off pending at half time is ended by the other
-/// side's kick-off); a log without goals still gives its kick-offs and half ends.
-std::vector<Moment> sheet_moments(const std::vector<sim::RcgFrame>& frames);
+/// The cycles at which the referee's clock ends a half (spec §7.2): half_time·k for the
+/// nr_normal_halfs halves, then normal + extra_half_time·k for the extra halves; none when
+/// half_time is not positive (no time limit).
+std::vector<int> half_boundaries(const sim::ServerParams& sp);
+
+/// The moments of `frames` (a log's frames in order), in play order. A half ends at its
+/// last frame at or before a boundary cycle that the log goes past (no show line is
+/// logged in the half-time break, and the play mode may run on across it, e.g. a
+/// kick-off still waiting), or at the frame before a time_over / before_kick_off /
+/// first_half_over one. A kick-off moment is the first frame of a kick-off mode, or the
+/// first frame of a half in one. A log without goals still gives its kick-offs and half ends.
+std::vector<Moment> sheet_moments(const std::vector<sim::RcgFrame>& frames, const std::vector<int>& boundaries);
 
 /// "cycle 301 · kick-off HELIOS_R · 0-0": when, what, and the score after it
 /// (with the shoot-out score when one was played).
