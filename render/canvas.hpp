@@ -48,8 +48,10 @@ class Backend;
 /// Line widths and text sizes are in pixels. Throws RenderError when the back end
 /// cannot start or a font cannot be loaded (the message names the font's path).
 ///
-/// Threads: a Canvas belongs to one thread at a time; canvases on different threads draw
-/// at the same time (each has its own OSMesa context), and canvases may share a thread.
+/// Threads: canvases on different threads draw at the same time (each has its own OSMesa
+/// context), and several canvases may take turns on one thread. A canvas may be made on
+/// one thread and handed to another before it draws; once it has drawn it stays on that
+/// thread (OSMesa keeps its context current there).
 class Canvas {
  public:
   explicit Canvas(const CanvasOptions& options = {});
