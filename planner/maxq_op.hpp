@@ -152,8 +152,14 @@ class MaxqOp {
     if (!terminal && !domain_.is_active(task, s)) return {-options_.infinity, kNoAction};  // 2
     if (terminal) return {0.0, kNoAction};                                                 // 3
     const int ti = domain_.task_index(task);
+    return eval_composite(task, ti, domain_.max_depth(task), s);
+  }
+
+  // Checks 2–5 of a composite task whose index and D are known (the completion states of
+  // one task all share them, so its loop skips those look-ups).
+  [[gnu::always_inline]] inline Evaluation eval_composite(TaskRef task, int ti, int max_depth, const State& s) {
     const int depth = depth_[ti];
-    if (depth >= domain_.max_depth(task)) return {domain_.heuristic(task, s), kNoAction};  // 4
+    if (depth >= max_depth) return {domain_.heuristic(task, s), kNoAction};  // 4
     // 5: the probe. The coin is drawn on every probe, hit or miss, as the reference does.
     const std::uint64_t key = domain_.abstract_key(task, s);
     const bool reuse = !coin_ || (rng_->next() >> 11) < reuse_below_;  // ⟺ uniform01() < 1 − p
@@ -194,11 +200,22 @@ class MaxqOp {
     if (options_.max_evaluations > 0 && !over_budget_ &&
         stats_.evaluations - decision_start_ >= options_.max_evaluations)
       over_budget_ = true;
-    depth_[ti] = over_budget_ ? domain_.max_depth(task) : saved + 1;
+    const int max_depth = domain_.max_depth(task);
+    depth_[ti] = over_budget_ ? max_depth : saved + 1;
     double sum = 0.0;
     for (std::size_t k = begin; k < end; ++k) {
       const Weighted<State> w = terminal_stack_[k];  // a copy: the stack may grow below
-      sum += w.weight * eval(task, w.state).value;
+      // EvaluateState(task, s', d'): checks 1–3 here, 4–5 (and 6) in eval_composite.
+      ++stats_.evaluations;
+      const bool terminal = domain_.is_task_terminal(task, w.state);
+      double v;
+      if (!terminal && !domain_.is_active(task, w.state))
+        v = -options_.infinity;
+      else if (terminal)
+        v = 0.0;
+      else
+        v = eval_composite(task, ti, max_depth, w.state).value;
+      sum += w.weight * v;
     }
     depth_[ti] = saved;
     terminal_stack_.resize(begin);
