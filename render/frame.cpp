@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/arm_state.hpp"
+
 namespace render {
 namespace {
 
@@ -67,7 +69,7 @@ Frame make_frame(const sim::World& world, const sim::Params& params, const std::
     // The world keeps goalie and cards in fields; a log keeps them as state bits.
     fp.state = p.state | (p.goalie ? sim::GOALIE : 0u) | (p.yellow_cards > 0 ? sim::YELLOW_CARD : 0u) |
                (p.red_card ? sim::RED_CARD : 0u);
-    fp.pointing = p.arm_timer == 0 && p.enabled;
+    fp.pointing = p.enabled && sim::arm_state(p, params.server).pointing;  // timer < point_to_duration
     fp.point_to = p.arm_target;
     set_type(fp, type_of(p.type, types, fallback), params);
   }

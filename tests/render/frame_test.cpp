@@ -64,11 +64,14 @@ TEST(Frame, FromAWorldWithItsParamsAndTypes) {
   p.state = sim::STAND | sim::KICK;
   p.yellow_cards = 1;
   p.vel = {0.1, 0.2};
+  p.arm_timer = 3;  // pointed three steps ago
+  p.arm_target = {30.0, -12.0};
   sim::Player& q = w.player(sim::Side::Left, 8);
   q.enabled = true;
   q.type = 5;  // not among the types: the default type
   q.view_width = sim::ViewWidth::Wide;
   q.red_card = true;
+  q.arm_timer = params.server.point_to_duration;  // not pointing
   sim::Player& s = w.player(sim::Side::Left, 9);
   s.enabled = true;
   s.synch_see = false;
@@ -93,10 +96,13 @@ TEST(Frame, FromAWorldWithItsParamsAndTypes) {
   EXPECT_TRUE(fp.has(sim::YELLOW_CARD));
   EXPECT_FALSE(fp.has(sim::RED_CARD));
   EXPECT_EQ(fp.vel, sim::Vec2(0.1, 0.2));
+  EXPECT_TRUE(fp.pointing);
+  EXPECT_EQ(fp.point_to, sim::Vec2(30.0, -12.0));
   const render::FramePlayer& fq = f.players[sim::slot_of(sim::Side::Left, 8)];
   EXPECT_DOUBLE_EQ(fq.size, params.server.player_size);
   EXPECT_DOUBLE_EQ(fq.view_width_deg, 180.0);
   EXPECT_TRUE(fq.has(sim::RED_CARD));
+  EXPECT_FALSE(fq.pointing);
   EXPECT_DOUBLE_EQ(f.players[sim::slot_of(sim::Side::Left, 9)].view_width_deg, 90.0);  // classic normal: V
 }
 
