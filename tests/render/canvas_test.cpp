@@ -349,3 +349,23 @@ TEST(Canvas, CanvasesMadeHereDrawOnWorkerThreads) {
 }
 
 }  // namespace
+
+namespace {
+
+// Filling the glyph atlas (1024×1024 texels) starts it over; text drawn afterwards, and a
+// string laid out across the reset, looks the same as before.
+TEST(Canvas, TextSurvivesAFullGlyphAtlas) {
+  Canvas c(small(300, 80));
+  auto hello = [&] {
+    c.clear(kBlack);
+    c.text({10, 60}, "Hello 42", 40, {255, 255, 255, 255});
+    return c.read();
+  };
+  const render::Image before = hello();
+  std::string all;
+  for (char ch = 33; ch < 127; ++ch) all.push_back(ch);
+  for (int size = 20; size < 120; size += 3) c.text({0, 40}, all, size, {255, 255, 255, 255});  // far past 1024²
+  EXPECT_EQ(hello().rgba, before.rgba);
+}
+
+}  // namespace
