@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "render/match_renderer.hpp"
+#include "tools/lib/ordered_worker.hpp"
 #include "tools/lib/render_frames.hpp"
 #include "tools/lib/render_sheet.hpp"
 #include "tools/lib/render_video.hpp"
@@ -129,31 +130,39 @@ RenderLogReport render_log(const RenderLogOptions& o, std::ostream& messages) {
     for (std::size_t i : selected) max_stoppage = std::max(max_stoppage, log.frames[i].stoppage);
     const int stoppage_digits = digits_for(max_stoppage, 2);
     render::MatchRenderer renderer(ro);
-    render::Image image;
+    // This thread draws; the worker encodes and writes the previous picture meanwhile,
+    // in play order. Until worker.finish() only the worker touches the files, the video
+    // and their report fields.
+    OrderedWorker worker(2);
     for (std::size_t i : selected) {
-      Clock::time_point t = Clock::now();
-      renderer.draw(frames.frame(i), image);
+      const Clock::time_point t = Clock::now();
+      render::Image image = renderer.draw(frames.frame(i));
       report.draw_seconds += seconds_since(t);
-      if (!o.out_dir.empty()) {
-        t = Clock::now();
-        const sim::RcgFrame& f = log.frames[i];
-        const std::string file = (fs::path(o.out_dir) / frame_file_name(f.time, f.stoppage, stoppage_digits)).string();
-        render::write_png(file, image);
-        report.frame_files.push_back(file);
-        report.write_seconds += seconds_since(t);
-      }
-      if (video) {
-        t = Clock::now();
-        try {
-          video->write(image);
-        } catch (const render::RenderError& e) {
-          report.video_problem = e.what();
-          messages << "pitch render: " << e.what() << "\n" << std::flush;
-          video.reset();
+      const sim::RcgFrame& f = log.frames[i];
+      std::string file;
+      if (!o.out_dir.empty())
+        file = (fs::path(o.out_dir) / frame_file_name(f.time, f.stoppage, stoppage_digits)).string();
+      worker.post([&report, &video, &messages, file = std::move(file), image = std::move(image)] {
+        if (!file.empty()) {
+          const Clock::time_point t = Clock::now();
+          render::write_png(file, image);
+          report.frame_files.push_back(file);
+          report.write_seconds += seconds_since(t);
         }
-        report.video_seconds += seconds_since(t);
-      }
+        if (video) {
+          const Clock::time_point t = Clock::now();
+          try {
+            video->write(image);
+          } catch (const render::RenderError& e) {
+            report.video_problem = e.what();
+            messages << "pitch render: " << e.what() << "\n" << std::flush;
+            video.reset();
+          }
+          report.video_seconds += seconds_since(t);
+        }
+      });
     }
+    worker.finish();
   }
   if (video) {
     const Clock::time_point t = Clock::now();

@@ -1,6 +1,7 @@
 // `pitch render`'s work, apart from its command line: reads a game log as far as it is
 // readable, draws the selected frames to PNG files and/or an ffmpeg video, and the
-// contact sheet; times drawing and writing apart.
+// contact sheet; times drawing and writing apart (they overlap: pictures are written on a
+// second thread while the next one is drawn).
 #pragma once
 #include <cstddef>
 #include <optional>
