@@ -91,7 +91,7 @@ TEST(TaxiTable, JsonHasOneObjectPerPlanner) {
   ASSERT_TRUE(j.is_array());
   ASSERT_EQ(j.size(), 2u);
   for (const char* key : {"reward_mean", "reward_ci95", "ms_per_decision_mean", "ms_per_decision_sd",
-                          "ms_per_episode_mean", "first_decision_ms", "optimal_value"})
+                          "ms_per_episode_mean", "first_decision_ms", "cpu_ms_per_decision_mean", "optimal_value"})
     EXPECT_TRUE(j[0][key].is_number()) << key;
   EXPECT_EQ(j[0]["planner"], "lrtdp");
   EXPECT_EQ(j[1]["planner"], "optimal");

@@ -97,6 +97,7 @@ TaxiRow play(const Taxi& taxi, P& agent, const TaxiTable& table, TaxiPlanner kin
   row.ms_per_episode_mean = mean_of(episode_ms);
   row.ms_per_episode_sd = sd_of(episode_ms, row.ms_per_episode_mean);
   row.cpu_ms_per_episode_mean = cpu_total / n;
+  row.cpu_ms_per_decision_mean = row.decisions > 0 ? cpu_total / static_cast<double>(row.decisions) : 0.0;
   row.first_decision_ms = first_ms.empty() ? 0.0 : first_ms.front();
   row.episode_first_decision_ms = mean_of(first_ms);
   row.evaluations_per_decision = row.decisions > 0 ? static_cast<double>(evaluations) / row.decisions : 0.0;
@@ -196,14 +197,14 @@ std::string format_taxi_table(const TaxiTable& t) {
       "reward: mean ± 95% CI (1.96·SE, SE = population sd/√N); time: steady clock around decide(), ms\n",
       standard ? "standard" : "reference2015", t.max_steps, t.config.episodes, t.config.seed,
       t.config.persistent ? "persistent (one agent for every episode)" : "per-episode (clear() before each)");
-  out += fmt::format("{:<11} {:>17} {:>19} {:>11} {:>11} {:>10} {:>10} {:>9} {:>10}\n", "planner", "reward",
-                     "ms/decision ± sd", "ms/episode", "cpu ms/ep", "first ms", "decisions", "delivered",
-                     "evals/dec");
+  out += fmt::format("{:<11} {:>17} {:>19} {:>11} {:>11} {:>11} {:>10} {:>10} {:>9} {:>10}\n", "planner",
+                     "reward", "ms/decision ± sd", "cpu ms/dec", "ms/episode", "cpu ms/ep", "first ms", "decisions",
+                     "delivered", "evals/dec");
   for (const TaxiRow& r : t.rows)
-    out += fmt::format("{:<11} {:>8.3f} ± {:<6.3f} {:>9.4f} ± {:<7.4f} {:>11.4f} {:>11.4f} {:>10.3f} {:>10} {:>9} {:>10.1f}\n",
+    out += fmt::format("{:<11} {:>8.3f} ± {:<6.3f} {:>9.4f} ± {:<7.4f} {:>11.4f} {:>11.4f} {:>11.4f} {:>10.3f} {:>10} {:>9} {:>10.1f}\n",
                        r.planner + (r.planner == "uct" ? (t.config.uct_reference ? "(ref)" : "") : ""),
                        r.reward_mean, r.reward_ci95, r.ms_per_decision_mean, r.ms_per_decision_sd,
-                       r.ms_per_episode_mean, r.cpu_ms_per_episode_mean, r.first_decision_ms, r.decisions,
+                       r.cpu_ms_per_decision_mean, r.ms_per_episode_mean, r.cpu_ms_per_episode_mean, r.first_decision_ms, r.decisions,
                        fmt::format("{}/{}", r.delivered, r.episodes), r.evaluations_per_decision);
   out += fmt::format("{:<11} {:>8.4f}   E[V*(s0)] over the 300 start states, by value iteration\n", "upper bound",
                      t.optimal_value);
@@ -224,6 +225,7 @@ nlohmann::json taxi_table_json(const TaxiTable& t) {
                     {"ms_per_episode_mean", r.ms_per_episode_mean},
                     {"ms_per_episode_sd", r.ms_per_episode_sd},
                     {"cpu_ms_per_episode_mean", r.cpu_ms_per_episode_mean},
+                    {"cpu_ms_per_decision_mean", r.cpu_ms_per_decision_mean},
                     {"first_decision_ms", r.first_decision_ms},
                     {"episode_first_decision_ms", r.episode_first_decision_ms},
                     {"decisions", r.decisions},

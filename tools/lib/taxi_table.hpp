@@ -47,6 +47,7 @@ struct TaxiRow {
   double ms_per_decision_mean = 0.0, ms_per_decision_sd = 0.0;
   double ms_per_episode_mean = 0.0, ms_per_episode_sd = 0.0;     ///< wall time of the whole episode
   double cpu_ms_per_episode_mean = 0.0;
+  double cpu_ms_per_decision_mean = 0.0;  ///< process CPU time of all episodes / decisions (a loaded machine inflates wall time, not this)
   double first_decision_ms = 0.0;       ///< the run's first decide() (empty cache)
   double episode_first_decision_ms = 0.0;  ///< mean over episodes of their first decide()
   std::int64_t decisions = 0;
