@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 
 #include "render/frame.hpp"
 
@@ -30,9 +31,24 @@ bool LiveFrameWriter::wanted(int time) const {
   return std::binary_search(options_.snapshots.begin(), options_.snapshots.end(), time);
 }
 
+int LiveFrameWriter::next_wanted(int time) const {
+  int next = std::numeric_limits<int>::max();
+  if (options_.every > 0) next = (time + options_.every - 1) / options_.every * options_.every;
+  const auto s = std::lower_bound(options_.snapshots.begin(), options_.snapshots.end(), time);
+  if (s != options_.snapshots.end()) next = std::min(next, *s);
+  return next;
+}
+
 void LiveFrameWriter::observe(const sim::Simulator& simulator) {
   const sim::World& world = simulator.world();
-  // Every step feeds the trail, drawn or not, so a frame's trail is the ball's last cycles.
+  // The steps of the last cycles before a wanted one feed the trail, drawn or not, so a
+  // frame's trail is the ball's last cycles; steps further away only cost time (a frame
+  // copy each), and the trail forgets them anyway.
+  if (next_wanted(world.time) - world.time > static_cast<int>(trail_.length()) + 2) {
+    trail_.clear();
+    last_time_ = world.time;
+    return;
+  }
   render::Frame frame = render::make_frame(world, simulator.params(), simulator.types());
   trail_.apply(frame);
   if (world.time == last_time_) return;  // a stoppage repeat of a cycle already seen

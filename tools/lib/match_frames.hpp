@@ -38,6 +38,7 @@ class LiveFrameWriter {
 
  private:
   bool wanted(int time) const;
+  int next_wanted(int time) const;  ///< the first wanted cycle >= time (INT_MAX: none)
 
   LiveFrameOptions options_;
   std::unique_ptr<render::MatchRenderer> renderer_;
