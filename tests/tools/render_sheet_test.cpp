@@ -225,3 +225,32 @@ TEST(ContactSheet, CellsHoldTheMomentsPictures) {
 }
 
 }  // namespace
+
+namespace {
+
+// A label longer than its cell is drawn smaller: no ink beyond the cell's right edge.
+TEST(ContactSheet, LongLabelsStayInTheirCell) {
+  sim::RcgLog log = real_log();
+  for (sim::RcgFrame& f : log.frames) {
+    f.team_names = {"A_TEAM_WITH_A_VERY_LONG_NAME_INDEED", "ANOTHER_TEAM_WITH_A_LONG_NAME"};
+    f.has_penalties = true;
+  }
+  const std::vector<Moment> m = {{0, MomentKind::KickOff, Side::Left, 1}};
+  pitch::SheetOptions so;
+  so.thumbnail = {160, 104};
+  const render::Image sheet = pitch::contact_sheet(log, m, so);
+  ASSERT_EQ(sheet.width, 160 + 2 * 12);
+  const int band_top = 44 + 104, band_bottom = 44 + 104 + 30;
+  int ink_inside = 0;
+  for (int y = band_top; y < band_bottom; ++y) {
+    for (int x = 12 + 160 + 1; x < sheet.width; ++x) {
+      const std::uint8_t* p = sheet.at(x, y);
+      EXPECT_TRUE(p[0] == 27 && p[1] == 31 && p[2] == 36) << "ink at " << x << "," << y;
+      if (!(p[0] == 27 && p[1] == 31 && p[2] == 36)) return;
+    }
+    for (int x = 12; x < 12 + 160; ++x) ink_inside += sheet.at(x, y)[0] > 100;
+  }
+  EXPECT_GT(ink_inside, 0);
+}
+
+}  // namespace

@@ -120,8 +120,10 @@ render::Image contact_sheet(const sim::RcgLog& log, const std::vector<Moment>& m
     const sim::RcgFrame& f = log.frames[moments[k].frame];
     const render::Color ink = moments[k].kind == MomentKind::Goal ? render::Color{255, 214, 90, 255}
                                                                   : render::Color{215, 220, 226, 255};
-    canvas.text({static_cast<double>(cell_x(k)), static_cast<double>(cell_y(k) + th + kLabel - 9)},
-                moment_label(moments[k], f), 16.0, ink);
+    // 16 px text, smaller where a long label (stoppage, shoot-out) would run past its cell.
+    const std::string label = moment_label(moments[k], f);
+    const double size = std::min(16.0, 16.0 * (tw - 4) / std::max(1.0, canvas.text_width(label, 16.0)));
+    canvas.text({static_cast<double>(cell_x(k)), static_cast<double>(cell_y(k) + th + kLabel - 9)}, label, size, ink);
   }
   render::Image sheet = canvas.read();
 
