@@ -170,6 +170,17 @@ TEST(BatchRun, ACutOffLastLineIsDroppedOnResume) {
   const std::vector<std::string> after = lines_of(read_all(out));
   EXPECT_EQ(after.size(), 6u);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(after[i], lines[i]);  // the complete rows kept as they were
+
+  // Killed while writing the header itself: --resume starts the run afresh.
+  const fs::path header_cut = dir.path / "header.jsonl";
+  write_all(header_cut, lines[0].substr(0, 20));
+  auto fresh = short_run(header_cut, 5, 2);
+  fresh.resume = true;
+  const auto restarted = pitch::run_batch(fresh);
+  EXPECT_TRUE(restarted.dropped_truncated);
+  EXPECT_EQ(restarted.resumed, 0);
+  EXPECT_EQ(restarted.played, 5);
+  expect_same_rows(pitch::read_results(header_cut.string(), false).rows, full.rows);
 }
 
 TEST(BatchRun, RefusesToOverwriteOrToResumeAnotherRun) {

@@ -114,6 +114,18 @@ class OutFile {
   int fd_ = -1;
 };
 
+// --resume continues only the same run: teams, seed, matches, parameters and shard.
+void check_same_run(const BatchConfig& config, const ResultsFile& file) {
+  const std::string diff = run_difference(file.run, config.run);
+  if (!diff.empty())
+    throw ResultFileError(fmt::format("{}:1: key '{}': the file holds another run (its header: {}); "
+                                      "--resume needs the same teams, seed, matches and parameters",
+                                      config.out, diff, header_line(file.run)));
+  if (!(file.run.shard == config.run.shard))
+    throw ResultFileError(fmt::format("{}:1: key 'shard': the file holds shard {}, not {}", config.out,
+                                      file.run.shard.text(), config.run.shard.text()));
+}
+
 }  // namespace
 
 std::uint64_t match_seed(std::uint64_t run_seed, int index) {
@@ -153,22 +165,22 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchProgress& progress,
     if (!config.resume)
       throw ResultFileError(config.out + ": already exists; pass --resume to continue that run, or another --out");
     const ResultsFile file = read_results(config.out, /*allow_truncated_tail=*/true);
-    const std::string diff = run_difference(file.run, config.run);
-    if (!diff.empty())
-      throw ResultFileError(fmt::format("{}:1: key '{}': the file holds another run (its header: {}); "
-                                        "--resume needs the same teams, seed, matches and parameters",
-                                        config.out, diff, header_line(file.run)));
-    if (!(file.run.shard == config.run.shard))
-      throw ResultFileError(fmt::format("{}:1: key 'shard': the file holds shard {}, not {}", config.out,
-                                        file.run.shard.text(), config.run.shard.text()));
-    if (file.truncated_tail) {
-      fs::resize_file(config.out, file.complete_bytes, ec);
-      if (ec) throw std::runtime_error(config.out + ": cannot drop the incomplete last line: " + ec.message());
+    if (!file.has_header) {
+      // Cut off while writing its header: start the run afresh.
+      fs::resize_file(config.out, 0, ec);
+      if (ec) throw std::runtime_error(config.out + ": cannot drop the incomplete header: " + ec.message());
       outcome.dropped_truncated = true;
+    } else {
+      check_same_run(config, file);
+      if (file.truncated_tail) {
+        fs::resize_file(config.out, file.complete_bytes, ec);
+        if (ec) throw std::runtime_error(config.out + ": cannot drop the incomplete last line: " + ec.message());
+        outcome.dropped_truncated = true;
+      }
+      outcome.rows = file.rows;
+      outcome.resumed = static_cast<int>(file.rows.size());
+      need_header = false;
     }
-    outcome.rows = file.rows;
-    outcome.resumed = static_cast<int>(file.rows.size());
-    need_header = false;
   }
   OutFile out(config.out);
   if (need_header) out.write(header_line(config.run), config.fsync);

@@ -296,6 +296,10 @@ ResultsFile read_results(const std::string& path, bool allow_truncated_tail) {
     pos = nl + 1;
     file.complete_bytes = pos;
   }
+  if (!have_header && file.truncated_tail) {
+    file.has_header = false;  // killed while writing the header: nothing of the run is there
+    return file;
+  }
   if (!have_header) throw ResultFileError(path + ":1: empty file (expected the run header line)");
   return file;
 }

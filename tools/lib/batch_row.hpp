@@ -89,10 +89,12 @@ struct ResultsFile {
   std::vector<int> row_lines;      ///< the 1-based line of each row
   std::uint64_t complete_bytes = 0;  ///< bytes up to the end of the last complete line
   bool truncated_tail = false;     ///< the last line had no newline (a hard kill mid-write)
+  bool has_header = true;          ///< false only when the cut-off line was the header itself
 };
 
 /// Reads a results file. A last line without its newline is dropped and reported through
-/// truncated_tail when `allow_truncated_tail`, else it is an error. Any other bad line,
+/// truncated_tail when `allow_truncated_tail` (if that line was the header, has_header is
+/// false and there are no rows), else it is an error. Any other bad line,
 /// a missing or wrong-typed key, or a repeated index throws ResultFileError("FILE:LINE: ...").
 ResultsFile read_results(const std::string& path, bool allow_truncated_tail);
 
