@@ -18,10 +18,10 @@
 // rollout lands around −80 ± 20, while every expansion replaces rollout steps by tree steps
 // near −1; the first action to be expanded keeps looking better, and c = 10 (UCB1's
 // constant for payoffs in [0, 1]) cannot pull the search off it: the tree locks onto one
-// action per state and the taxi oscillates. corrected() scales c to the range of the
-// returns (100) and discounts the rollout like the backups; with the tables kept across
-// episodes (the paper's protocol) it delivers and scores near the paper's −23. Every
-// switch is independent, so the reference stays reachable.
+// action per state and the taxi oscillates. corrected() changes that one constant: c on
+// the scale of the returns (100), everything else as the reference; with the tables kept
+// across episodes (the paper's protocol) it delivers and scores near the paper's −23.
+// Every switch is independent, so the reference stays reachable.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -54,14 +54,14 @@ struct UctOptions {
 
   /// The reference release's setting (spec §6.1).
   static UctOptions reference() { return UctOptions{}; }
-  /// A correct UCT at the reference's budget, discount and depth: the exploration constant
-  /// on the scale of the returns (they span about −210 .. +20 in Taxi) and the rollout
-  /// discounted like the backups; tables as the reference keeps them (see the README's Taxi
-  /// section for the measurements behind each switch).
+  /// A correct UCT at the reference's budget, discount, depth, rollout and tables: only the
+  /// exploration constant differs, on the scale of the returns (they span about −210 .. +20
+  /// in Taxi) instead of UCB1's [0, 1] payoffs. It is the one switch that decides delivery
+  /// (the README's Taxi section has the measurements behind each switch; discounting the
+  /// rollout as well also delivers, at a lower return).
   static UctOptions corrected() {
     UctOptions o;
     o.exploration = 100.0;
-    o.discounted_rollout = true;
     return o;
   }
 };

@@ -56,9 +56,11 @@ TEST(Uct, ReferenceSettingsAreTheSpecs) {
   EXPECT_TRUE(o.reset_root_count);
   EXPECT_FALSE(o.discounted_rollout);
   EXPECT_FALSE(o.key_by_depth);
-  const UctOptions c = UctOptions::corrected();  // differs only in c and the rollout's discount
+  const UctOptions c = UctOptions::corrected();  // differs only in c
   EXPECT_EQ(c.exploration, 100.0);
-  EXPECT_TRUE(c.discounted_rollout);
+  EXPECT_FALSE(c.discounted_rollout);
+  EXPECT_TRUE(c.reset_root_count);
+  EXPECT_FALSE(c.key_by_depth);
   EXPECT_EQ(c.simulations, 1024);
   EXPECT_EQ(c.gamma, 0.95);
   EXPECT_EQ(c.depth_limit, 20);
