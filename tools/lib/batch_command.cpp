@@ -19,6 +19,7 @@
 #include "tools/lib/batch_progress.hpp"
 #include "tools/lib/batch_stats.hpp"
 #include "tools/lib/commands.hpp"
+#include "tools/lib/overrides.hpp"
 
 namespace pitch {
 namespace {
@@ -60,31 +61,14 @@ class StopSignals {
   struct sigaction old_term_ {};
 };
 
-bool is_param_key(const std::string& s) { return s.rfind("server::", 0) == 0 || s.rfind("player::", 0) == 0; }
-
-// server::name=value, --server::name=value, or the key and the value as two arguments.
+// The rcss-style parameter overrides among the arguments CLI11 did not recognise.
 std::vector<std::string> parameter_overrides(const std::vector<std::string>& extras, const char* command) {
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < extras.size(); ++i) {
-    std::string arg = extras[i];
-    std::size_t dashes = 0;
-    while (dashes < arg.size() && dashes < 2 && arg[dashes] == '-') ++dashes;
-    arg.erase(0, dashes);
-    if (!is_param_key(arg)) {
-      std::cerr << "pitch " << command << ": unexpected argument '" << extras[i]
-                << "' (expected server::name=value or player::name=value)\n";
-      throw CLI::RuntimeError(kExitBadInput);
-    }
-    if (arg.find('=') == std::string::npos) {
-      if (i + 1 >= extras.size()) {
-        std::cerr << "pitch " << command << ": parameter '" << extras[i] << "' has no value\n";
-        throw CLI::RuntimeError(kExitBadInput);
-      }
-      arg += "=" + extras[++i];
-    }
-    out.push_back(arg);
+  try {
+    return pitch::parameter_overrides(extras);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "pitch " << command << ": " << e.what() << "\n";
+    throw CLI::RuntimeError(kExitBadInput);
   }
-  return out;
 }
 
 void write_text_file(const std::string& path, const std::string& text) {

@@ -10,32 +10,18 @@
 #include "tools/lib/commands.hpp"
 #include "tools/lib/match.hpp"
 #include "tools/lib/match_frames.hpp"
+#include "tools/lib/overrides.hpp"
 
 namespace pitch {
 namespace {
 
-bool is_param_key(const std::string& s) {
-  return s.rfind("server::", 0) == 0 || s.rfind("player::", 0) == 0;
-}
-
-// The rcss-style parameter overrides among the arguments CLI11 did not recognise:
-// server::name=value, --server::name=value, -server::name=value, or the key and the
-// value as two arguments. Anything else is an error.
+// The rcss-style parameter overrides among the arguments CLI11 did not recognise.
 std::vector<std::string> collect_overrides(const std::vector<std::string>& extras) {
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < extras.size(); ++i) {
-    std::string arg = extras[i];
-    std::size_t dashes = 0;
-    while (dashes < arg.size() && dashes < 2 && arg[dashes] == '-') ++dashes;
-    arg.erase(0, dashes);
-    if (!is_param_key(arg)) throw CLI::ValidationError("unexpected argument '" + extras[i] + "'");
-    if (arg.find('=') == std::string::npos) {
-      if (i + 1 >= extras.size()) throw CLI::ValidationError("parameter '" + extras[i] + "' has no value");
-      arg += "=" + extras[++i];
-    }
-    out.push_back(arg);
+  try {
+    return parameter_overrides(extras);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError(e.what());
   }
-  return out;
 }
 
 // `--frames DIR --every N --snapshot T1,T2 --frame-size WxH` as frame-writer options.
@@ -90,7 +76,7 @@ void add_match_command(CLI::App& app) {
     try {
       config->overrides = collect_overrides(cmd->remaining());
     } catch (const CLI::ValidationError& e) {
-      std::cerr << "pitch match: " << e.what() << " (expected server::name=value or player::name=value)\n";
+      std::cerr << "pitch match: " << e.what() << "\n";
       throw CLI::RuntimeError(kExitBadInput);
     }
     std::unique_ptr<LiveFrameWriter> writer;
