@@ -35,6 +35,30 @@ struct Canvas::Impl {
   std::vector<Px> pts;
 
   Px px(Point p) const { return {(p.x - x0) * sx, (p.y - ytop) * sy}; }
+
+  /// pts := the n vertices of a whole circle, spaced so the polygon has the circle's area.
+  void circle_points(Point centre, double radius) {
+    pts.clear();
+    const double r_px = radius * std::max(std::fabs(sx), std::fabs(sy));
+    const int n = circle_segments(r_px);
+    const double vr = vertex_radius(radius, 2.0 * 3.14159265358979323846 / n);
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * 3.14159265358979323846 * i / n;
+      pts.push_back(px({centre.x + vr * std::cos(a), centre.y + vr * std::sin(a)}));
+    }
+  }
+
+  /// pts := the n + 1 vertices of the arc from from_deg over span degrees, both ends included.
+  void arc_points(Point centre, double radius, double from_deg, double span) {
+    pts.clear();
+    const double r_px = radius * std::max(std::fabs(sx), std::fabs(sy));
+    const int n = circle_segments(r_px, span);
+    const double vr = vertex_radius(radius, std::fabs(span) / n * kDeg2Rad);
+    for (int i = 0; i <= n; ++i) {
+      const double a = (from_deg + span * i / n) * kDeg2Rad;
+      pts.push_back(px({centre.x + vr * std::cos(a), centre.y + vr * std::sin(a)}));
+    }
+  }
 };
 
 Canvas::Canvas(const CanvasOptions& options) {
@@ -137,15 +161,8 @@ void Canvas::mesh(const std::vector<Point>& points, const std::vector<Color>& co
 
 void Canvas::disc(Point centre, double radius, Color fill) {
   if (!(radius > 0)) return;
+  impl_->circle_points(centre, radius);
   auto& pts = impl_->pts;
-  pts.clear();
-  const double r_px = radius * std::max(std::fabs(impl_->sx), std::fabs(impl_->sy));
-  const int n = circle_segments(r_px);
-  const double vr = vertex_radius(radius, 2.0 * 3.14159265358979323846 / n);
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * 3.14159265358979323846 * i / n;
-    pts.push_back(impl_->px({centre.x + vr * std::cos(a), centre.y + vr * std::sin(a)}));
-  }
   impl_->tris.clear();
   fill_convex(pts, fill, impl_->tris);
   send(*backend_, impl_->tris);
@@ -153,15 +170,8 @@ void Canvas::disc(Point centre, double radius, Color fill) {
 
 void Canvas::circle(Point centre, double radius, double width_px, Color c) {
   if (!(radius > 0)) return;
+  impl_->circle_points(centre, radius);
   auto& pts = impl_->pts;
-  pts.clear();
-  const double r_px = radius * std::max(std::fabs(impl_->sx), std::fabs(impl_->sy));
-  const int n = circle_segments(r_px);
-  const double vr = vertex_radius(radius, 2.0 * 3.14159265358979323846 / n);
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * 3.14159265358979323846 * i / n;
-    pts.push_back(impl_->px({centre.x + vr * std::cos(a), centre.y + vr * std::sin(a)}));
-  }
   impl_->tris.clear();
   stroke(pts, width_px, c, true, impl_->tris);
   send(*backend_, impl_->tris);
@@ -169,16 +179,8 @@ void Canvas::circle(Point centre, double radius, double width_px, Color c) {
 
 void Canvas::arc(Point centre, double radius, double from_deg, double to_deg, double width_px, Color c) {
   if (!(radius > 0) || from_deg == to_deg) return;
+  impl_->arc_points(centre, radius, from_deg, to_deg - from_deg);
   auto& pts = impl_->pts;
-  pts.clear();
-  const double r_px = radius * std::max(std::fabs(impl_->sx), std::fabs(impl_->sy));
-  const double span = to_deg - from_deg;
-  const int n = circle_segments(r_px, span);
-  const double vr = vertex_radius(radius, std::fabs(span) / n * kDeg2Rad);
-  for (int i = 0; i <= n; ++i) {
-    const double a = (from_deg + span * i / n) * kDeg2Rad;
-    pts.push_back(impl_->px({centre.x + vr * std::cos(a), centre.y + vr * std::sin(a)}));
-  }
   impl_->tris.clear();
   stroke(pts, width_px, c, false, impl_->tris);
   send(*backend_, impl_->tris);
@@ -191,15 +193,8 @@ void Canvas::sector(Point centre, double radius, double from_deg, double to_deg,
     disc(centre, radius, fill);
     return;
   }
+  impl_->arc_points(centre, radius, from_deg, span);
   auto& pts = impl_->pts;
-  pts.clear();
-  const double r_px = radius * std::max(std::fabs(impl_->sx), std::fabs(impl_->sy));
-  const int n = circle_segments(r_px, span);
-  const double vr = vertex_radius(radius, std::fabs(span) / n * kDeg2Rad);
-  for (int i = 0; i <= n; ++i) {
-    const double a = (from_deg + span * i / n) * kDeg2Rad;
-    pts.push_back(impl_->px({centre.x + vr * std::cos(a), centre.y + vr * std::sin(a)}));
-  }
   impl_->tris.clear();
   if (std::fabs(span) <= 180.0) {
     pts.insert(pts.begin(), impl_->px(centre));
