@@ -15,15 +15,6 @@
 namespace pitch {
 namespace {
 
-// The rcss-style parameter overrides among the arguments CLI11 did not recognise.
-std::vector<std::string> collect_overrides(const std::vector<std::string>& extras) {
-  try {
-    return parameter_overrides(extras);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError(e.what());
-  }
-}
-
 // `--frames DIR --every N --snapshot T1,T2 --frame-size WxH` as frame-writer options.
 struct FrameArgs {
   std::string dir;
@@ -74,8 +65,8 @@ void add_match_command(CLI::App& app) {
   cmd->allow_extras();
   cmd->callback([cmd, config, frames] {
     try {
-      config->overrides = collect_overrides(cmd->remaining());
-    } catch (const CLI::ValidationError& e) {
+      config->overrides = parameter_overrides(cmd->remaining());
+    } catch (const std::invalid_argument& e) {
       std::cerr << "pitch match: " << e.what() << "\n";
       throw CLI::RuntimeError(kExitBadInput);
     }
