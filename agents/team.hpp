@@ -51,6 +51,8 @@ class Agent {
   virtual ~Agent() = default;
   /// Appends this cycle's commands (at most one body command, as rcss accepts) to `out`.
   virtual void act(const AgentInput& input, sim::Commands& out) = 0;
+  /// A copy of this agent, belief and memory included (branching a match copies its agents).
+  virtual std::unique_ptr<Agent> clone() const = 0;
 };
 
 /// How one agent is made.

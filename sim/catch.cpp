@@ -8,7 +8,7 @@ namespace sim {
 
 void Simulator::do_catch(Player& p, const Command& c) {
   if (p.command_done) return;
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const int slot = slot_of(p.side, p.unum);
   const double dir = deg2rad(std::clamp(c.a, sp.min_catch_angle, sp.max_catch_angle));
   p.command_done = true;

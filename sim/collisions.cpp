@@ -32,7 +32,7 @@ void separate(Vec2 a, double sa, Vec2 b, double sb, Rng& rng, Vec2& target_a, Ve
 }  // namespace
 
 void Simulator::collisions() {
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   Ball& ball = world_.ball;
 
   // The enabled players, with their sizes, in slot order.

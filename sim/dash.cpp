@@ -38,7 +38,7 @@ Vec2 leg_accel(const Leg& leg, double c, const ServerParams& sp, double effort,
 }  // namespace
 
 void Simulator::do_dash(Player& p, const Command& c) {
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   if (!c.bipedal) {
     if (p.command_done) return;
     // dashLeftLeg / dashRightLeg: each checks only its own leg.
@@ -61,7 +61,7 @@ void Simulator::do_dash(Player& p, const Command& c) {
 
 void Simulator::apply_legs_effect(Player& p) {
   if (!p.leg_l.dash && !p.leg_r.dash) return;
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const PlayerType& t = type_of(p);
   ++p.count.dash;
   auto need = [](const Leg& leg) {

@@ -31,7 +31,7 @@ double entry_time(Vec2 p, Vec2 d, Vec2 c, double r) {
 }  // namespace
 
 void Simulator::goal_posts(Vec2& pos, Vec2& vel, Vec2& disp, double size, Player* player) {
-  const double goal_width = params_.server.goal_width;
+  const double goal_width = model_->params.server.goal_width;
   const double radius = kGoalPostRadius + size;
   // Far from both goal lines over the whole step: no post can be touched (exact early out).
   const double reach_x = kHalfPitchLength - kGoalPostRadius - radius;

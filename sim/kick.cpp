@@ -14,7 +14,7 @@ bool Simulator::kick_forbidden() const {
 
 void Simulator::do_kick(Player& p, const Command& c) {
   if (p.command_done) return;
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   p.command_done = true;
   p.kick_cycles = 1;
   p.state |= KICK;

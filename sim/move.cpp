@@ -5,7 +5,7 @@ namespace sim {
 
 void Simulator::do_move(Player& p, const Command& c) {
   if (p.command_done) return;
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const int slot = slot_of(p.side, p.unum);
   const PlayMode m = world_.mode;
   const Vec2 target{c.a * side_sign(p.side), c.b * side_sign(p.side)};

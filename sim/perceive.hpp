@@ -26,6 +26,14 @@ class Perception {
   /// The percept of player `slot` built by the last sense().
   const Percept& percept(int slot) const { return percepts_[static_cast<std::size_t>(slot)]; }
 
+  /// The random streams, for sim/state_visit.hpp. The percepts are not part of the state
+  /// walked: a match state is taken between a step and the sensing of it, when the next
+  /// percepts still follow from the rest of the state.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& p) {
+    visit(v, "see_rng", p.see_rng_);
+  }
+
  private:
   std::array<Rng, kNumPlayers> see_rng_;
   std::array<Percept, kNumPlayers> percepts_;

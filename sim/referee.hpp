@@ -50,10 +50,6 @@ class Referee {
 
   /// Stadium::kickOff (spec §7.2).
   void kick_off();
-  /// Called at the start of the movement phase. Nothing to do: as in rcss, the "previous
-  /// ball position" of the goal-line test is the one left by the last analyse().
-  void before_move() {}
-
   /// The side that takes the current set play (Neutral after a drop ball).
   Side kick_off_side() const;
   /// The winner of a shoot-out decided by coin toss (pen_random_winner), Neutral otherwise.
@@ -64,6 +60,7 @@ class Referee {
 
   /// The machinery, for tests and tools that inspect referee state.
   referee::Core& core() { return *core_; }
+  const referee::Core& core() const { return *core_; }
 
  private:
   class Adapter;

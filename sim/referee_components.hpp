@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/referee_core.hpp"
+#include "sim/state_visit.hpp"
 
 namespace sim::referee {
 
@@ -17,6 +18,13 @@ class TimeRef final : public Component {
   void analyse() override;
   int half_time_count() const { return half_time_count_; }
 
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "half_time_count", s.half_time_count_);
+  }
+
  private:
   int half_time_count_ = 0;  ///< rcss keeps this in a function-static variable
 };
@@ -26,6 +34,14 @@ class BallStuckRef final : public Component {
  public:
   using Component::Component;
   void analyse() override;
+
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "last_ball_pos", s.last_ball_pos_);
+    visit(v, "counter", s.counter_);
+  }
 
  private:
   Vec2 last_ball_pos_;
@@ -47,9 +63,28 @@ class OffsideRef final : public Component {
   struct Candidate {
     int slot;
     Vec2 mark;  ///< (offside line, player y) when marked
+
+    template <class V, class Self>
+    static void visit_state(V& v, Self& c) {
+      v.leaf("slot", c.slot);
+      visit(v, "mark", c.mark);
+    }
   };
   const std::vector<Candidate>& candidates() const { return candidates_; }
   Side last_kicker_side() const { return last_kicker_side_; }
+
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "last_kick_time", s.last_kick_time_);
+    visit(v, "last_kick_stoppage_time", s.last_kick_stoppage_time_);
+    visit(v, "last_kick_accel", s.last_kick_accel_);
+    visit(v, "last_kicker_side", s.last_kicker_side_);
+    visit(v, "candidates", s.candidates_);
+    visit(v, "offside_pos", s.offside_pos_);
+    visit(v, "after_offside_time", s.after_offside_time_);
+  }
 
  private:
   void check_intentional_action(int slot);
@@ -78,6 +113,18 @@ class FreeKickRef final : public Component {
 
   int timer() const { return timer_; }
 
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "timer", s.timer_);
+    visit(v, "kick_taken", s.kick_taken_);
+    visit(v, "goal_kick_count", s.goal_kick_count_);
+    visit(v, "kick_taker", s.kick_taker_);
+    visit(v, "kick_taker_dashes", s.kick_taker_dashes_);
+    visit(v, "after_free_kick_fault_time", s.after_free_kick_fault_time_);
+  }
+
  private:
   void call_free_kick_fault(Side side, Vec2 pos);
   void place_players_for_goal_kick();
@@ -105,6 +152,19 @@ class TouchRef final : public Component {
   int last_touched() const { return last_touched_; }
   bool indirect_mode() const { return indirect_mode_; }
 
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "last_touched", s.last_touched_);
+    visit(v, "last_touched_time", s.last_touched_time_);
+    visit(v, "last_touched_accel", s.last_touched_accel_);
+    visit(v, "last_indirect_kicker", s.last_indirect_kicker_);
+    visit(v, "indirect_mode", s.indirect_mode_);
+    visit(v, "after_goal_time", s.after_goal_time_);
+    visit(v, "prev_ball_pos", s.prev_ball_pos_);
+  }
+
  private:
   void analyse_impl();
   bool check_goal();
@@ -129,6 +189,19 @@ class CatchRef final : public Component {
   void ball_caught(int slot) override;
   void ball_punched(int slot) override;
   void play_mode_change(PlayMode pm) override;
+
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "last_back_passer_time", s.last_back_passer_time_);
+    visit(v, "last_back_passer", s.last_back_passer_);
+    visit(v, "before_last_back_passer", s.before_last_back_passer_);
+    visit(v, "team_l_touched", s.team_l_touched_);
+    visit(v, "team_r_touched", s.team_r_touched_);
+    visit(v, "after_back_pass_time", s.after_back_pass_time_);
+    visit(v, "after_catch_fault_time", s.after_catch_fault_time_);
+  }
 
  private:
   void call_back_pass(Side side);
@@ -161,6 +234,13 @@ class FoulRef final : public Component {
   void tackle_taken(int slot, double accel, bool foul) override;
   void play_mode_change(PlayMode pm) override;
 
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "after_foul_time", s.after_foul_time_);
+  }
+
  private:
   void call_foul(int tackler);
 
@@ -175,6 +255,17 @@ class IllegalDefenseRef final : public Component {
   void kick_taken(int slot, double accel) override;
   void tackle_taken(int slot, double accel, bool) override { kick_taken(slot, accel); }
   void play_mode_change(PlayMode pm) override;
+
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "left_counter", s.left_counter_);
+    visit(v, "right_counter", s.right_counter_);
+    visit(v, "last_kicker_side", s.last_kicker_side_);
+    visit(v, "last_kick_time", s.last_kick_time_);
+    visit(v, "after_illegal_defense_time", s.after_illegal_defense_time_);
+  }
 
  private:
   bool enabled() const { return core_.sp().illegal_defense_number != 0; }
@@ -200,6 +291,22 @@ class PenaltyRef final : public Component {
   Side pen_side() const { return pen_side_; }
   Side current_taker() const { return cur_pen_taker_; }
   int kicks_taken() const { return pen_nr_taken_; }
+
+
+  /// Every member of the state, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s) {
+    visit(v, "first_time", s.first_time_);
+    visit(v, "timer", s.timer_);
+    visit(v, "pen_nr_taken", s.pen_nr_taken_);
+    visit(v, "pen_side", s.pen_side_);
+    visit(v, "cur_pen_taker", s.cur_pen_taker_);
+    visit(v, "left_taken", s.left_taken_);
+    visit(v, "right_taken", s.right_taken_);
+    visit(v, "last_taker", s.last_taker_);
+    visit(v, "prev_ball_pos", s.prev_ball_pos_);
+    visit(v, "timeover", s.timeover_);
+  }
 
  private:
   void start_penalty_shootout();
@@ -233,5 +340,27 @@ class PenaltyRef final : public Component {
 /// rcss Referee::crossGoalLine(side, prev): the ball crossed `side`'s goal line between the
 /// goal posts since `prev` (spec §7.5).
 bool cross_goal_line(Core& core, Side side, Vec2 prev);
+
+template <class V, Is<Substitution> T>
+void visit_fields(V& v, T& s) {
+  v.leaf("slot", s.slot);
+  v.leaf("type", s.type);
+}
+
+template <class V, class Self>
+void Core::visit_state(V& v, Self& core) {
+  v.leaf("kick_off_side", core.kick_off_side_);
+  v.leaf("penalty_winner", core.penalty_winner_);
+  visit(v, "substitutions", core.substitutions_);
+  visit(v, "time_ref", *core.time_);
+  visit(v, "ball_stuck_ref", *core.ball_stuck_);
+  visit(v, "offside_ref", *core.offside_);
+  visit(v, "free_kick_ref", *core.free_kick_);
+  visit(v, "touch_ref", *core.touch_);
+  visit(v, "catch_ref", *core.catch_);
+  visit(v, "foul_ref", *core.foul_);
+  visit(v, "illegal_defense_ref", *core.illegal_defense_);
+  visit(v, "penalty_ref", *core.penalty_);
+}
 
 }  // namespace sim::referee

@@ -20,17 +20,32 @@ Core::Core(Stadium& stadium) : stadium_(stadium) {
     return raw;
   };
   time_ = add(std::make_unique<TimeRef>(*this));
-  add(std::make_unique<BallStuckRef>(*this));
+  ball_stuck_ = add(std::make_unique<BallStuckRef>(*this));
   offside_ = add(std::make_unique<OffsideRef>(*this));
   free_kick_ = add(std::make_unique<FreeKickRef>(*this));
   touch_ = add(std::make_unique<TouchRef>(*this));
-  add(std::make_unique<CatchRef>(*this));
-  add(std::make_unique<FoulRef>(*this));
-  add(std::make_unique<IllegalDefenseRef>(*this));
+  catch_ = add(std::make_unique<CatchRef>(*this));
+  foul_ = add(std::make_unique<FoulRef>(*this));
+  illegal_defense_ = add(std::make_unique<IllegalDefenseRef>(*this));
   penalty_ = add(std::make_unique<PenaltyRef>(*this));
 }
 
 Core::~Core() = default;
+
+void Core::assign_state(const Core& other) {
+  kick_off_side_ = other.kick_off_side_;
+  penalty_winner_ = other.penalty_winner_;
+  substitutions_ = other.substitutions_;
+  *time_ = *other.time_;
+  *ball_stuck_ = *other.ball_stuck_;
+  *offside_ = *other.offside_;
+  *free_kick_ = *other.free_kick_;
+  *touch_ = *other.touch_;
+  *catch_ = *other.catch_;
+  *foul_ = *other.foul_;
+  *illegal_defense_ = *other.illegal_defense_;
+  *penalty_ = *other.penalty_;
+}
 
 // Indexing (not range-for) keeps the loops valid when a hook re-enters the Core.
 void Core::analyse() {

@@ -32,7 +32,9 @@ class Component {
   explicit Component(Core& core) : core_(core) {}
   virtual ~Component() = default;
   Component(const Component&) = delete;
-  Component& operator=(const Component&) = delete;
+  /// Copies nothing of the base: a referee copied into another Core keeps its own Core, so
+  /// a derived referee's defaulted assignment copies exactly its own state.
+  Component& operator=(const Component&) { return *this; }
 
   virtual void analyse() {}
   virtual void kick_taken(int /*slot*/, double /*accel*/) {}
@@ -56,6 +58,13 @@ class Core {
   Core(const Core&) = delete;
   Core& operator=(const Core&) = delete;
 
+  /// Copies every referee's state from `other` (a Core of another stadium); the stadium
+  /// each Core judges stays its own.
+  void assign_state(const Core& other);
+  /// Every member of the state, for sim/state_visit.hpp (defined in sim/referee_components.hpp).
+  template <class V, class Self>
+  static void visit_state(V& v, Self& core);
+
   // --- dispatch to the referees, in registration order ---------------------
   void analyse();
   void kick_taken(int slot, double accel);
@@ -68,7 +77,6 @@ class Core {
 
   // --- access ---------------------------------------------------------------
   /// The individual referees (for inspection by tests and tools).
-  const TimeRef& time_ref() const { return *time_; }
   const OffsideRef& offside_ref() const { return *offside_; }
   const FreeKickRef& free_kick_ref() const { return *free_kick_; }
   const TouchRef& touch_ref() const { return *touch_; }
@@ -106,7 +114,6 @@ class Core {
   /// drop_ball during a shoot-out).
   void place_ball(PlayMode pm, Side kick_off_side, Vec2 pos);
   void clear_ball_catcher() { world().ball_holder = -1; }
-  void set_kick_off_side(Side s) { kick_off_side_ = s; }
 
   /// Stadium::kickOff (spec §7.2).
   void kick_off();
@@ -152,9 +159,13 @@ class Core {
   std::vector<Substitution> substitutions_;
   std::vector<std::unique_ptr<Component>> components_;
   TimeRef* time_ = nullptr;
+  BallStuckRef* ball_stuck_ = nullptr;
   OffsideRef* offside_ = nullptr;
   FreeKickRef* free_kick_ = nullptr;
   TouchRef* touch_ = nullptr;
+  CatchRef* catch_ = nullptr;
+  FoulRef* foul_ = nullptr;
+  IllegalDefenseRef* illegal_defense_ = nullptr;
   PenaltyRef* penalty_ = nullptr;
 };
 

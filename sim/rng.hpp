@@ -91,6 +91,15 @@ class Rng {
     }
   }
 
+  /// The generator's four state words, for sim/state_visit.hpp.
+  template <class V, class Self>
+  static void visit_state(V& v, Self& r) {
+    v.leaf("s0", r.s_[0]);
+    v.leaf("s1", r.s_[1]);
+    v.leaf("s2", r.s_[2]);
+    v.leaf("s3", r.s_[3]);
+  }
+
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4];

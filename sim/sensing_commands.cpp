@@ -45,13 +45,13 @@ void Simulator::do_change_view(Player& p, const Command& c) {
     p.view_width = c.width;
     p.view_high = true;
   }
-  const double half = half_view_angle(p, params_.server.visible_angle);
+  const double half = half_view_angle(p, model_->params.server.visible_angle);
   if (!c.high_quality.has_value()) p.focus_dir = std::clamp(p.focus_dir, -half, half);
   ++p.count.change_view;
 }
 
 void Simulator::do_say(Player& p, const Command& c) {
-  if (static_cast<int>(c.message.size()) > params_.server.say_msg_size) return;
+  if (static_cast<int>(c.message.size()) > model_->params.server.say_msg_size) return;
   for (char ch : c.message)
     if (!allowed_say_char(ch)) return;
   if (said_.empty())
@@ -62,7 +62,7 @@ void Simulator::do_say(Player& p, const Command& c) {
 }
 
 void Simulator::do_pointto(Player& p, const Command& c) {
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   if (p.arm_timer < sp.point_to_ban) return;  // the arm is not movable yet
   if (c.type == CommandType::PointToOff) {
     p.arm_timer = sp.point_to_duration;
@@ -99,7 +99,7 @@ void Simulator::do_attentionto(Player& p, const Command& c) {
 }
 
 void Simulator::do_change_focus(Player& p, const Command& c) {
-  const double half = half_view_angle(p, params_.server.visible_angle);
+  const double half = half_view_angle(p, model_->params.server.visible_angle);
   p.focus_dist = std::clamp(p.focus_dist + c.a, 0.0, 40.0);
   p.focus_dir = std::clamp(normalize_angle(p.focus_dir + deg2rad(c.b)), -half, half);
   ++p.count.change_focus;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sim/referee.hpp"
+#include "sim/referee_core.hpp"
 
 namespace sim {
 
@@ -13,8 +14,11 @@ Simulator::Simulator(const Params& params, std::uint64_t seed, SimulatorOptions 
 
 Simulator::Simulator(const Params& params, std::vector<PlayerType> types, std::uint64_t seed,
                      SimulatorOptions options)
-    : params_(params), types_(std::move(types)), options_(options), rng_(seed, StreamId::Physics) {
-  if (types_.empty()) throw std::invalid_argument("Simulator: no player types");
+    : Simulator(std::make_shared<const Model>(Model{params, std::move(types), options}), seed) {}
+
+Simulator::Simulator(std::shared_ptr<const Model> model, std::uint64_t seed)
+    : model_(std::move(model)), rng_(seed, StreamId::Physics) {
+  if (model_->types.empty()) throw std::invalid_argument("Simulator: no player types");
   for (int slot = 0; slot < kNumPlayers; ++slot) {
     Player& p = world_.players[static_cast<std::size_t>(slot)];
     p.side = slot < kTeamSize ? Side::Left : Side::Right;
@@ -22,13 +26,13 @@ Simulator::Simulator(const Params& params, std::vector<PlayerType> types, std::u
     p.enabled = false;
     // Parking position of an unconnected slot (spec §2.5, §11.1).
     p.pos = {-p.unum * 3.0 * side_sign(p.side), -34.0 - 3.0};
-    p.stamina = params_.server.stamina_max;
-    p.capacity = params_.server.stamina_capacity;
-    p.arm_timer = params_.server.point_to_duration;
-    p.hear_capacity_our = p.hear_capacity_opp = params_.server.hear_max;
+    p.stamina = model_->params.server.stamina_max;
+    p.capacity = model_->params.server.stamina_capacity;
+    p.arm_timer = model_->params.server.point_to_duration;
+    p.hear_capacity_our = p.hear_capacity_opp = model_->params.server.hear_max;
   }
   // Wind (spec §3.5).
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   if (sp.wind_none) {
     world_.wind_vector = {0.0, 0.0};
     world_.wind_rand = 0.0;
@@ -41,8 +45,47 @@ Simulator::Simulator(const Params& params, std::vector<PlayerType> types, std::u
     world_.wind_vector = Vec2::polar(sp.wind_force, deg2rad(sp.wind_dir));
     world_.wind_rand = sp.wind_rand;
   }
-  if (options_.referee_enabled) referee_ = std::make_unique<Referee>(*this);
+  if (model_->options.referee_enabled) referee_ = std::make_unique<Referee>(*this);
   movable_.reserve(kNumPlayers + 1);
+}
+
+Simulator::Simulator(const Simulator& other)
+    : model_(other.model_),
+      world_(other.world_),
+      rng_(other.rng_),
+      pending_announcements_(other.pending_announcements_),
+      said_(other.said_),
+      say_positions_(other.say_positions_),
+      forced_tackle_(other.forced_tackle_),
+      reset_pending_(other.reset_pending_),
+      types_fixed_(other.types_fixed_) {
+  // The copy's referees judge the copy: a new Core over this stadium, with the other's state.
+  if (other.referee_) {
+    referee_ = std::make_unique<Referee>(*this);
+    referee_->core().assign_state(other.referee_->core());
+  }
+  movable_.reserve(kNumPlayers + 1);
+}
+
+Simulator& Simulator::operator=(const Simulator& other) {
+  if (this != &other) {
+    Simulator copy(other);
+    model_ = std::move(copy.model_);
+    world_ = copy.world_;
+    rng_ = copy.rng_;
+    pending_announcements_ = std::move(copy.pending_announcements_);
+    said_ = std::move(copy.said_);
+    say_positions_ = copy.say_positions_;
+    forced_tackle_ = copy.forced_tackle_;
+    reset_pending_ = copy.reset_pending_;
+    types_fixed_ = copy.types_fixed_;
+    referee_.reset();
+    if (copy.referee_) {
+      referee_ = std::make_unique<Referee>(*this);
+      referee_->core().assign_state(copy.referee_->core());
+    }
+  }
+  return *this;
 }
 
 Simulator::~Simulator() = default;
@@ -73,7 +116,7 @@ void Simulator::set_team_name(Side side, std::string name) {
 }
 
 void Simulator::set_player_type(int slot, int type) {
-  if (type < 0 || type >= static_cast<int>(types_.size()))
+  if (type < 0 || type >= static_cast<int>(model_->types.size()))
     throw std::invalid_argument("set_player_type: type out of range");
   Player& p = world_.players[static_cast<std::size_t>(slot)];
   p.type = type;
@@ -81,14 +124,14 @@ void Simulator::set_player_type(int slot, int type) {
 }
 
 void Simulator::fix_team_types(Side side, const std::array<int, kTeamSize>& types) {
-  std::vector<int> used(types_.size(), 0);
+  std::vector<int> used(model_->types.size(), 0);
   for (int type : types) {
-    if (type < 0 || type >= static_cast<int>(types_.size()))
+    if (type < 0 || type >= static_cast<int>(model_->types.size()))
       throw std::invalid_argument("player type " + std::to_string(type) + " out of range [0, " +
-                                  std::to_string(types_.size() - 1) + "]");
-    if (type != 0 && ++used[static_cast<std::size_t>(type)] > params_.player.pt_max)
+                                  std::to_string(model_->types.size() - 1) + "]");
+    if (type != 0 && ++used[static_cast<std::size_t>(type)] > model_->params.player.pt_max)
       throw std::invalid_argument("player type " + std::to_string(type) + " used more than player::pt_max = " +
-                                  std::to_string(params_.player.pt_max) + " times");
+                                  std::to_string(model_->params.player.pt_max) + " times");
   }
   for (int unum = 1; unum <= kTeamSize; ++unum) set_player_type(slot_of(side, unum), types[static_cast<std::size_t>(unum - 1)]);
   types_fixed_[static_cast<std::size_t>(side_index(side))] = true;
@@ -120,7 +163,7 @@ void Simulator::kick_off() {
 }
 
 bool Simulator::ball_kickable(const Player& p) const {
-  const double area = type_of(p).kickable_area(params_.server.ball_size);
+  const double area = type_of(p).kickable_area(model_->params.server.ball_size);
   return (world_.ball.pos - p.pos).r2() <= area * area;
 }
 
@@ -183,7 +226,7 @@ void Simulator::finish_previous_step() {
 
 void Simulator::step() {
   finish_previous_step();
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
 
   // 1. Leg effects, command flags, arm timers.
   for (Player& p : world_.players) {
@@ -210,7 +253,8 @@ void Simulator::step() {
     ++world_.stoppage;
   } else {
     if (stoppage_mode) world_.ball_holder = -1;
-    if (referee_) referee_->before_move();
+    // No referee hook here: as in rcss, the "previous ball position" of the goal-line test
+    // is the one the last analyse() left.
     move_objects();
     if (stoppage_mode) {
       ++world_.stoppage;

@@ -1,5 +1,7 @@
-// The simulator: one rcssserver "stadium" in process. It owns the world, the
-// parameters, the player types, the physics random stream and the referee.
+// The simulator: one rcssserver "stadium" in process. As MuJoCo splits model and data, the
+// parameters, player types and options are an immutable Model shared by every copy; the
+// world, the physics random stream, the referees' state and the pending messages are the
+// simulator's own, copied with it (a copy steps exactly as the original would).
 // Player commands act when executed (spec §3.2); step() runs one cycle (§3.3).
 #pragma once
 #include <array>
@@ -25,6 +27,13 @@ struct SimulatorOptions {
   bool shuffle_objects = true;   ///< seeded shuffle of the movable objects each step, as rcss does
 };
 
+/// What does not change during a match: parameters, player types, options.
+struct Model {
+  Params params;
+  std::vector<PlayerType> types;  ///< indexed by type id; types[0] is the default type
+  SimulatorOptions options;
+};
+
 class Simulator {
  public:
   /// Builds a stadium; player types are generated from `seed` (or player::random_seed).
@@ -32,19 +41,24 @@ class Simulator {
   /// Builds a stadium with the given player types (types[0] must be the default type).
   Simulator(const Params& params, std::vector<PlayerType> types, std::uint64_t seed,
             SimulatorOptions options = {});
+  /// Builds a stadium on a shared model.
+  Simulator(std::shared_ptr<const Model> model, std::uint64_t seed);
   ~Simulator();
-  Simulator(const Simulator&) = delete;
-  Simulator& operator=(const Simulator&) = delete;
+  /// A copy shares the model and has its own copy of every piece of mutable state.
+  Simulator(const Simulator& other);
+  Simulator& operator=(const Simulator& other);
 
-  const Params& params() const { return params_; }
-  const ServerParams& sp() const { return params_.server; }
-  const std::vector<PlayerType>& types() const { return types_; }
-  const PlayerType& type_of(const Player& p) const { return types_[static_cast<std::size_t>(p.type)]; }
+  const std::shared_ptr<const Model>& model() const { return model_; }
+  const Params& params() const { return model_->params; }
+  const ServerParams& sp() const { return model_->params.server; }
+  const std::vector<PlayerType>& types() const { return model_->types; }
+  const PlayerType& type_of(const Player& p) const { return model_->types[static_cast<std::size_t>(p.type)]; }
   World& world() { return world_; }
   const World& world() const { return world_; }
   Rng& rng() { return rng_; }
   Referee* referee() { return referee_.get(); }
-  const SimulatorOptions& options() const { return options_; }
+  const Referee* referee() const { return referee_.get(); }
+  const SimulatorOptions& options() const { return model_->options; }
 
   // --- set-up -------------------------------------------------------------
   /// Connects (enables) a player as rcss does at (init): parking position, recoverAll.
@@ -83,8 +97,8 @@ class Simulator {
   void announce(std::string text);
   /// Removes and returns the announcements made since the last call.
   std::vector<RefereeMessage> take_announcements();
-  /// Releases the goalie's hold on the ball.
-  void release_ball() { world_.ball_holder = -1; }
+  /// The announcements made since take_announcements() last ran (left in place).
+  const std::vector<RefereeMessage>& announcements() const { return pending_announcements_; }
   /// Stadium::ballCaught after a successful catch (spec §4.7).
   void ball_caught(int slot);
 
@@ -111,6 +125,10 @@ class Simulator {
   void trainer_recover() { recover_all(); }
   /// (change_mode MODE).
   void trainer_change_mode(PlayMode mode) { change_mode(mode); }
+
+  /// Every member of the mutable state, for sim/state_visit.hpp (defined in sim/state_walk.hpp).
+  template <class V, class Self>
+  static void visit_state(V& v, Self& s);
 
  private:
   void apply_legs_effect(Player& p);
@@ -145,9 +163,7 @@ class Simulator {
   void do_attentionto(Player& p, const Command& c);
   void do_change_focus(Player& p, const Command& c);
 
-  Params params_;
-  std::vector<PlayerType> types_;
-  SimulatorOptions options_;
+  std::shared_ptr<const Model> model_;
   World world_;
   Rng rng_;
   std::unique_ptr<Referee> referee_;
@@ -157,7 +173,7 @@ class Simulator {
   std::optional<bool> forced_tackle_;
   bool reset_pending_ = false;
   std::array<bool, 2> types_fixed_{false, false};
-  std::vector<int> movable_;  ///< shuffle buffer: -1 = ball, else player slot
+  std::vector<int> movable_;  ///< shuffle buffer of one step (not state): -1 = ball, else player slot
 };
 
 }  // namespace sim

@@ -6,7 +6,7 @@
 namespace sim {
 
 void Simulator::update_stamina(Player& p) {
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const PlayerType& t = type_of(p);
   // 1. Recovery only ever decreases within a half.
   if (p.stamina <= sp.recover_dec_thr * sp.stamina_max) {
@@ -32,7 +32,7 @@ void Simulator::update_stamina(Player& p) {
 }
 
 void Simulator::recover(Player& p) {
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   p.stamina = sp.stamina_max;
   p.recovery = sp.recover_init;
   p.effort = type_of(p).effort_max;

@@ -12,7 +12,7 @@ void Simulator::do_tackle(Player& p, const Command& c) {
   // A forced outcome applies to this tackle only, whether or not it reaches the draw.
   const std::optional<bool> forced = forced_tackle_;
   forced_tackle_.reset();
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const int slot = slot_of(p.side, p.unum);
   p.command_done = true;
   p.leg_l.used = p.leg_r.used = true;

@@ -6,13 +6,13 @@
 namespace sim {
 
 double Simulator::player_rand(const Player& p) const {
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   if (!sp.team_actuator_noise) return sp.player_rand;
   return sp.player_rand * (p.side == Side::Left ? sp.prand_factor_l : sp.prand_factor_r);
 }
 
 double Simulator::kick_rand(const Player& p) const {
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const double r = type_of(p).kick_rand;
   if (!sp.team_actuator_noise) return r;
   return r * (p.side == Side::Left ? sp.kick_rand_factor_l : sp.kick_rand_factor_r);
@@ -20,7 +20,7 @@ double Simulator::kick_rand(const Player& p) const {
 
 void Simulator::do_turn(Player& p, const Command& c) {
   if (p.command_done) return;
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const double moment = deg2rad(std::clamp(c.a, sp.minmoment, sp.maxmoment));
   const double rand = player_rand(p);
   p.body_pending = normalize_angle(p.body + (1.0 + rng_.drand(-rand, rand)) * moment /
@@ -32,7 +32,7 @@ void Simulator::do_turn(Player& p, const Command& c) {
 
 void Simulator::do_turn_neck(Player& p, const Command& c) {
   if (p.turn_neck_done) return;
-  const ServerParams& sp = params_.server;
+  const ServerParams& sp = model_->params.server;
   const double moment = deg2rad(std::clamp(c.a, sp.minneckmoment, sp.maxneckmoment));
   p.neck_pending = std::clamp(p.neck + moment, deg2rad(sp.minneckang), deg2rad(sp.maxneckang));
   ++p.count.turn_neck;

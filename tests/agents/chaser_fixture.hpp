@@ -1,6 +1,6 @@
 // A stadium for chaser scenarios: noise off, referee on, 2×11 players connected and
-// placed by the test, each with its own ChaserAgent fed by sim::Perception as the match
-// runner feeds it. With `fullstate` (the default) the server sends fullstate to both
+// placed by the test, each with its own ChaserAgent, in a sim::Match whose cycles are
+// played as the match runner plays them (Match::play_cycle). With `fullstate` (the default) the server sends fullstate to both
 // sides, so decisions can be checked against exact values; without it the agents see only
 // their sense_body, see and hear messages.
 #pragma once
@@ -13,9 +13,9 @@
 #include "agents/chaser/formation.hpp"
 #include "agents/chaser/own_frame.hpp"
 #include "agents/world_model/world_model.hpp"
-#include "sim/perceive.hpp"
+#include "agents/agent_input.hpp"
+#include "sim/match.hpp"
 #include "sim/simulator.hpp"
-#include "tools/lib/agent_input.hpp"
 
 namespace chaser_test {
 
@@ -49,15 +49,15 @@ inline const sim::Command* body_command(const sim::Commands& c) {
 class ChaserFixture : public ::testing::Test {
  protected:
   sim::Params params = quiet_params();
-  std::unique_ptr<sim::Simulator> sim;
-  std::unique_ptr<sim::Perception> perception;
+  std::unique_ptr<sim::Match> match;
+  sim::Simulator* sim = nullptr;  ///< the match's simulator
   std::vector<std::unique_ptr<agents::chaser::ChaserAgent>> agents;
 
   /// Builds the stadium with all 22 players connected (unum 1 goalie) at their kick-off
   /// positions (right side mirrored), facing the opponent goal, in `mode`.
   void make(PlayMode mode = PlayMode::PlayOn) {
-    sim = std::make_unique<sim::Simulator>(params, 1);
-    perception = std::make_unique<sim::Perception>(1);
+    match = std::make_unique<sim::Match>(sim::Simulator(params, 1), 1);
+    sim = &match->sim();
     sim->set_team_name(Side::Left, "L");
     sim->set_team_name(Side::Right, "R");
     agents.clear();
@@ -91,11 +91,8 @@ class ChaserFixture : public ::testing::Test {
   /// The input of slot `s` as the match runner builds it; the sensors run first when the
   /// world changed since they last did.
   agents::AgentInput input(int s) {
-    if (dirty) {
-      perception->sense(*sim);
-      dirty = false;
-    }
-    return pitch::make_agent_input(*sim, perception.get(), s);
+    sense_if_changed();
+    return agents::make_agent_input(*sim, match->percepts(), s);
   }
   /// What the agent of slot `s` decides now (nothing is executed).
   sim::Commands act(int s) {
@@ -110,11 +107,16 @@ class ChaserFixture : public ::testing::Test {
     EXPECT_NE(b, nullptr) << "slot " << s;
     return b != nullptr ? *b : sim::Command{};
   }
-  /// One cycle as the match runner plays it: every agent acts and is executed, then a step.
+  /// One cycle as the match runner plays it (Match::play_cycle): every agent acts on its
+  /// percepts, the commands are executed in the drawn order, then the step.
   void cycle() {
-    for (int s = 0; s < sim::kNumPlayers; ++s) sim->execute(s, act(s));
-    sim->step();
-    dirty = true;
+    struct Players final : sim::CycleDriver {
+      ChaserFixture& fx;
+      explicit Players(ChaserFixture& f) : fx(f) {}
+      void decide(const sim::Match&, int s, sim::Commands& out) override { out = fx.act(s); }
+    } players(*this);
+    sense_if_changed();
+    match->play_cycle(players);
   }
 
   /// The own frame of slot `s` as a fresh world model builds it from the current input
@@ -128,6 +130,13 @@ class ChaserFixture : public ::testing::Test {
   }
 
  private:
+  void sense_if_changed() {
+    if (dirty || !match->sensed()) {
+      match->sense();
+      dirty = false;
+    }
+  }
+
   bool dirty = true;
   agents::AgentInput frame_input_;
   std::unique_ptr<agents::world_model::WorldModel> frame_wm_;

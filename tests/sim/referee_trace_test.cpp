@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/command.hpp"
+#include "sim/match.hpp"
 #include "sim/referee.hpp"
 #include "sim/simulator.hpp"
 
@@ -123,27 +124,42 @@ void replay(const std::string& name) {
   for (const auto& r : rows)
     if (r.value("type", "") == "cycle") cycles.push_back(&r);
 
+  // The recorded cycles through Match::play_cycle: the trainer's commands, then the players'
+  // in the header's order; the trainer kicks off; the referee's messages are read here.
+  sim::MatchOptions options;
+  options.auto_kick_off = false;
+  options.perceive = false;
+  for (const P& p : players) options.fixed_order.push_back(p.slot);
+  sim::Match match(std::move(s), header.at("simulator_random_seed").get<std::uint64_t>(), options);
+  struct Recorded final : sim::CycleDriver {
+    const std::vector<P>& players;
+    const json* cmds = nullptr;
+    explicit Recorded(const std::vector<P>& p) : players(p) {}
+    void before_commands(sim::Match& m) override {
+      if (cmds->contains("trainer"))
+        for (const auto& c : cmds->at("trainer")) apply_trainer(m.sim(), c.get<std::string>());
+    }
+    void decide(const sim::Match&, int slot, sim::Commands& out) override {
+      for (const P& p : players) {
+        if (p.slot != slot || !cmds->contains(p.id)) continue;
+        for (const auto& c : cmds->at(p.id)) {
+          std::string error;
+          if (!sim::parse_commands(c.get<std::string>(), out, &error)) ADD_FAILURE() << error;
+        }
+      }
+    }
+  } trace_driver(players);
+
   Mismatch modes, positions, messages;
   for (std::size_t i = 0; i + 1 < cycles.size(); ++i) {
     const json& row = *cycles[i];
     const json& next = *cycles[i + 1];
     const int round = next.at("round").get<int>();
-    const json& cmds = row.at("commands");
-    if (cmds.contains("trainer"))
-      for (const auto& c : cmds.at("trainer")) apply_trainer(s, c.get<std::string>());
-    for (const P& p : players) {
-      if (!cmds.contains(p.id)) continue;
-      for (const auto& c : cmds.at(p.id)) {
-        sim::Commands parsed;
-        std::string error;
-        ASSERT_TRUE(sim::parse_commands(c.get<std::string>(), parsed, &error)) << error;
-        s.execute(p.slot, parsed);
-      }
-    }
-    s.step();
+    trace_driver.cmds = &row.at("commands");
+    match.play_cycle(trace_driver);
 
     std::vector<std::string> said;
-    for (const auto& m : s.take_announcements()) said.push_back(std::to_string(m.time) + " " + m.text);
+    for (const auto& m : match.sim().take_announcements()) said.push_back(std::to_string(m.time) + " " + m.text);
     std::vector<std::string> recorded;
     if (next.contains("received") && next.at("received").contains(listener))
       recorded = heard_from_referee(next.at("received").at(listener));
@@ -155,7 +171,7 @@ void replay(const std::string& name) {
     }
 
     if (next.at("playmode").is_null()) continue;
-    const sim::World& w = s.world();
+    const sim::World& w = match.world();
     const std::string mode(sim::playmode_name(w.mode));
     if (mode != next.at("playmode").get<std::string>() || w.time != next.at("time").get<int>() ||
         w.score[0] != next.at("score")[0].get<int>() || w.score[1] != next.at("score")[1].get<int>())

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +18,7 @@
 
 #include "sim/perceive.hpp"
 #include "sim/rcg_reader.hpp"
-#include "tools/lib/agent_input.hpp"
+#include "agents/agent_input.hpp"
 #include "tools/lib/bench.hpp"
 
 namespace {
@@ -185,7 +186,7 @@ TEST(AgentInput, PerceptsOnlyAndNoFullstateUnlessTheServerSendsIt) {
   const sim::Params params;
   auto sim = connected_stadium(params);
   // Before the first step only the connection messages have arrived.
-  const agents::AgentInput first = pitch::make_agent_input(*sim, nullptr, 3);
+  const agents::AgentInput first = agents::make_agent_input(*sim, nullptr, 3);
   EXPECT_EQ(first.percept, nullptr);
   EXPECT_EQ(first.fullstate, nullptr);
   EXPECT_EQ(first.side, sim::Side::Left);
@@ -195,7 +196,7 @@ TEST(AgentInput, PerceptsOnlyAndNoFullstateUnlessTheServerSendsIt) {
   sim->step();
   perception.sense(*sim);
   for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
-    const agents::AgentInput in = pitch::make_agent_input(*sim, &perception, slot);
+    const agents::AgentInput in = agents::make_agent_input(*sim, &perception, slot);
     EXPECT_EQ(in.percept, &perception.percept(slot));
     EXPECT_EQ(in.fullstate, nullptr) << slot;
     EXPECT_EQ(in.goalie, slot % sim::kTeamSize == 0);
@@ -206,7 +207,7 @@ TEST(AgentInput, PerceptsOnlyAndNoFullstateUnlessTheServerSendsIt) {
       EXPECT_EQ(in.team_types[static_cast<std::size_t>(u)], sim->world().players[static_cast<std::size_t>(first_mate + u)].type);
     EXPECT_EQ(in.own_type(), sim->world().players[static_cast<std::size_t>(slot)].type);
   }
-  EXPECT_EQ(pitch::make_agent_input(*sim, &perception, 7).own_type(), 7);
+  EXPECT_EQ(agents::make_agent_input(*sim, &perception, 7).own_type(), 7);
 }
 
 TEST(AgentInput, FullstateOnlyForTheSideThatHasItOn) {
@@ -217,7 +218,7 @@ TEST(AgentInput, FullstateOnlyForTheSideThatHasItOn) {
   sim->step();
   perception.sense(*sim);
   for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
-    const agents::AgentInput in = pitch::make_agent_input(*sim, &perception, slot);
+    const agents::AgentInput in = agents::make_agent_input(*sim, &perception, slot);
     if (slot < sim::kTeamSize) {
       ASSERT_NE(in.fullstate, nullptr) << slot;
       EXPECT_EQ(in.fullstate, &*perception.percept(slot).fullstate);
@@ -255,6 +256,38 @@ TEST(Bench, SignatureIsStableRunToRun) {
   EXPECT_NE(a.matches[0].signature, a.matches[1].signature);
 }
 
+TEST(Match, SavedStatePlaysOn) {
+  const TempDir dir("state");
+  pitch::MatchConfig full = short_match(6, dir / "full.rcg");
+  full.save_state = (dir / "m.state").string();
+  full.save_at = 100;
+  const auto whole = pitch::run_match(full);
+  ASSERT_TRUE(fs::is_regular_file(dir / "m.state"));
+  EXPECT_EQ(read_file(dir / "full.rcg"), read_file(pitch::run_match(short_match(6, dir / "plain.rcg")).log_path))
+      << "saving a state must not change the match";
+
+  pitch::MatchConfig resume;
+  resume.from_state = (dir / "m.state").string();
+  resume.log_path = (dir / "r1.rcg").string();
+  const auto r1 = pitch::run_match(resume);
+  resume.log_path = (dir / "r2.rcg").string();
+  const auto r2 = pitch::run_match(resume);
+  EXPECT_EQ(r1.seed, 6u);
+  EXPECT_EQ(r1.cycles, 300);
+  EXPECT_LT(r1.steps, whole.steps);
+  EXPECT_GT(r1.steps, 150);
+  EXPECT_EQ(read_file(dir / "r1.rcg"), read_file(dir / "r2.rcg"));
+  // The resumed log starts at the saved cycle: its first show is the first step after it.
+  const std::string log = read_file(dir / "r1.rcg");
+  EXPECT_NE(log.find("(show 101 "), std::string::npos);
+  EXPECT_EQ(log.find("(show 50 "), std::string::npos);
+
+  pitch::MatchConfig late = short_match(6, dir / "late.rcg");
+  late.save_state = (dir / "late.state").string();
+  late.save_at = 5000;
+  EXPECT_THROW(pitch::run_match(late), pitch::MatchInputError);
+}
+
 // --- the pitch binary ---------------------------------------------------------------------
 
 // build/tests/test_tools → build/tools/pitch.
@@ -287,6 +320,35 @@ TEST_F(PitchBinary, PlaysAMatchAndPrintsOneLine) {
   const std::string text = read_file(out);
   EXPECT_TRUE(std::regex_match(text, std::regex(R"(chaser \d+ - \d+ chaser  seed 2  cycles 100  wall [0-9.]+ s  log .*m\.rcg\n)")))
       << text;
+}
+
+TEST_F(PitchBinary, FromStateRefusesWhatTheStateFixes) {
+  const fs::path out = path("out.txt");
+  ASSERT_EQ(run_pitch("match --seed 2 --log " + path("m.rcg").string() + " --save-state " + path("m.state").string() +
+                          " --save-at 20 server::half_time=5 --server::nr_extra_halfs=0 --server::penalty_shoot_outs=false",
+                      out),
+            0)
+      << read_file(out);
+  EXPECT_EQ(run_pitch("match --from-state " + path("m.state").string() + " --seed 3", out), 2);
+  EXPECT_NE(read_file(out).find("--seed excludes --from-state"), std::string::npos) << read_file(out);
+  EXPECT_EQ(run_pitch("match --from-state " + path("m.state").string() + " server::half_time=9", out), 2);
+  EXPECT_NE(read_file(out).find("the parameters come from the state file"), std::string::npos) << read_file(out);
+  // A damaged state names the file, the line and the key.
+  std::string text = read_file(path("m.state"));
+  const std::size_t at = text.find("match.sim.world.ball.pos.y ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "match.sim.world.ball.pos.y left");
+  std::ofstream(path("bad.state"), std::ios::binary) << text;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  EXPECT_EQ(run_pitch("match --from-state " + path("bad.state").string() + " --log " + path("b.rcg").string(), out), 2);
+  EXPECT_NE(read_file(out).find("bad.state:" + std::to_string(line) +
+                                ": match.sim.world.ball.pos.y: expected a number, found 'left'"),
+            std::string::npos)
+      << read_file(out);
+  EXPECT_FALSE(fs::exists(path("b.rcg")));
+  EXPECT_EQ(run_pitch("match --from-state " + path("m.state").string() + " --log " + path("r.rcg").string(), out), 0)
+      << read_file(out);
+  EXPECT_NE(read_file(out).find("cycles 100"), std::string::npos) << read_file(out);
 }
 
 TEST_F(PitchBinary, UnknownTeamExitsWithTwo) {

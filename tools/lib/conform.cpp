@@ -24,6 +24,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "sim/match.hpp"
 #include "sim/perceive.hpp"
 #include "sim/percept_text.hpp"
 #include "sim/simulator.hpp"
@@ -332,6 +333,40 @@ bool FileResult::pass() const {
   return !noise || noise_deterministic.pass;
 }
 
+// One recorded round as a cycle: the trainer's commands, then each player's recorded commands,
+// with the tackle draws the server made (read off the next show).
+struct RoundReplay final : sim::CycleDriver {
+  const Trace& t;
+  const Round& round;
+  const Round& next;
+  const std::vector<int>& trace_index_of_slot;
+  int& tackles_forced;
+  std::optional<sim::Rng> reseed;  ///< a repetition of a noise segment starts its physics stream afresh
+
+  RoundReplay(const Trace& trace, const Round& r, const Round& n, const std::vector<int>& index, int& forced)
+      : t(trace), round(r), next(n), trace_index_of_slot(index), tackles_forced(forced) {}
+
+  void before_commands(sim::Match& match) override {
+    if (reseed) match.sim().rng() = *reseed;
+    for (const TrainerCommand& c : round.trainer) apply_trainer(match.sim(), c);
+  }
+  void decide(const sim::Match&, int slot, sim::Commands& out) override {
+    out = round.commands[static_cast<std::size_t>(trace_index_of_slot[static_cast<std::size_t>(slot)])];
+  }
+  void before_execute(sim::Match& match, int slot, const sim::Command& c) override {
+    const auto i = static_cast<std::size_t>(trace_index_of_slot[static_cast<std::size_t>(slot)]);
+    if (c.type == sim::CommandType::Tackle && next.state && next.state->players[i]) {
+      // TACKLE in the next show means the success draw was made: TACKLE alone is a success,
+      // TACKLE|TACKLE_FAULT a failed draw. TACKLE_FAULT alone is a certain failure (no draw).
+      const std::uint32_t bits = next.state->players[i]->state;
+      if (bits & sim::TACKLE) {
+        match.sim().force_next_tackle_outcome((bits & sim::TACKLE_FAULT) == 0);
+        ++tackles_forced;
+      }
+    }
+  }
+};
+
 FileResult replay_trace(const Trace& t, const Options& options) {
   FileResult out;
   out.path = t.path;
@@ -356,7 +391,16 @@ FileResult replay_trace(const Trace& t, const Options& options) {
     simulator.connect(p.side, p.unum, p.goalie, p.version);
     if (p.version < 18) old_protocol = true;
   }
-  sim::Perception perception(t.seed);
+  // The recorded run: trainer commands first, then the players' in the trace's order; the
+  // trainer kicks off. The percepts are built right after each step, to be compared.
+  sim::MatchOptions match_options;
+  match_options.auto_kick_off = false;
+  std::vector<int> trace_index_of_slot(sim::kNumPlayers, -1);
+  for (std::size_t i = 0; i < t.players.size(); ++i) {
+    match_options.fixed_order.push_back(t.players[i].slot);
+    trace_index_of_slot[static_cast<std::size_t>(t.players[i].slot)] = static_cast<int>(i);
+  }
+  sim::Match match(std::move(simulator), t.seed, std::move(match_options));
   const Received received = read_received(t);
 
   // The segment that owns each round's commands; its row collects the comparison of row r+1.
@@ -384,30 +428,17 @@ FileResult replay_trace(const Trace& t, const Options& options) {
       const Round& next = t.rounds[static_cast<std::size_t>(r + 1)];
       const int k = seg_of_round[static_cast<std::size_t>(r)];
       const Segment* seg = k >= 0 ? &t.segments[static_cast<std::size_t>(k)] : nullptr;
+      RoundReplay replay{t, round, next, trace_index_of_slot, tackles_forced};
       if (t.noise && seg != nullptr && seg->rep && r == seg->first_round)
-        simulator.rng() = sim::Rng(options.noise_seed + static_cast<std::uint64_t>(*seg->rep), sim::StreamId::Physics);
-
-      for (const TrainerCommand& c : round.trainer) apply_trainer(simulator, c);
-      for (std::size_t i = 0; i < t.players.size(); ++i) {
-        for (const sim::Command& c : round.commands[i]) {
-          if (c.type == sim::CommandType::Tackle && next.state && next.state->players[i]) {
-            // TACKLE in the next show means the success draw was made: TACKLE alone is a success,
-            // TACKLE|TACKLE_FAULT a failed draw. TACKLE_FAULT alone is a certain failure (no draw).
-            const std::uint32_t bits = next.state->players[i]->state;
-            if (bits & sim::TACKLE) {
-              simulator.force_next_tackle_outcome((bits & sim::TACKLE_FAULT) == 0);
-              ++tackles_forced;
-            }
-          }
-          simulator.execute(t.players[i].slot, c);
-        }
-      }
-      simulator.step();
-      perception.sense(simulator);
+        replay.reseed = sim::Rng(options.noise_seed + static_cast<std::uint64_t>(*seg->rep), sim::StreamId::Physics);
+      match.play_cycle(replay);
+      match.sense();
+      const sim::Simulator& replayed = match.sim();
+      const sim::Perception& perception = *match.percepts();
 
       // read_trace guarantees that the segments cover rounds 0 .. last_round.
       SegmentResult& row = t.noise ? exact : rows[static_cast<std::size_t>(k)];
-      comparer.compare(row, r + 1, simulator, *next.state);
+      comparer.compare(row, r + 1, replayed, *next.state);
       comparer.compare_percepts(row, r + 1, received.rows[static_cast<std::size_t>(r + 1)],
                                 received.sense_body_recorded, perception);
 
@@ -421,7 +452,7 @@ FileResult replay_trace(const Trace& t, const Options& options) {
           const double v = probe_value(pr, rec, ok);
           if (!ok) continue;
           fields[p].recorded.push_back(v);
-          fields[p].simulated.push_back(probe_value(pr, t, simulator.world()));
+          fields[p].simulated.push_back(probe_value(pr, t, replayed.world()));
         }
       }
     }

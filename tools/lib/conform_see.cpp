@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "sim/match.hpp"
 #include "sim/see.hpp"
 #include "sim/see_text.hpp"
 #include "sim/simulator.hpp"
@@ -136,11 +137,23 @@ template <class OnSee>
 void replay(const Trace& t, const std::vector<Phase>& phases, bool build, std::uint64_t see_seed, OnSee on_see) {
   sim::SimulatorOptions options;
   options.referee_enabled = t.referee_enabled;
-  sim::Simulator s(t.params, std::vector<sim::PlayerType>{t.type0}, t.seed, options);
+  sim::Simulator stadium(t.params, std::vector<sim::PlayerType>{t.type0}, t.seed, options);
   const auto names = team_names(t);
-  s.set_team_name(sim::Side::Left, names[0]);
-  s.set_team_name(sim::Side::Right, names[1]);
-  for (const auto& p : t.players) s.connect(p.side, p.unum, p.goalie, p.version);
+  stadium.set_team_name(sim::Side::Left, names[0]);
+  stadium.set_team_name(sim::Side::Right, names[1]);
+  for (const auto& p : t.players) stadium.connect(p.side, p.unum, p.goalie, p.version);
+  // The recorded commands in the trace's order; the trainer kicks off; the sees are built
+  // here, on the schedule under test, so the match builds no percepts of its own.
+  sim::MatchOptions match_options;
+  match_options.auto_kick_off = false;
+  match_options.perceive = false;
+  std::vector<std::size_t> index_of_slot(sim::kNumPlayers, 0);
+  for (std::size_t i = 0; i < t.players.size(); ++i) {
+    match_options.fixed_order.push_back(t.players[i].slot);
+    index_of_slot[static_cast<std::size_t>(t.players[i].slot)] = i;
+  }
+  sim::Match match(std::move(stadium), t.seed, std::move(match_options));
+  sim::Simulator& s = match.sim();
   std::vector<sim::Rng> rngs;
   for (std::size_t i = 0; i < t.players.size(); ++i) rngs.emplace_back(see_seed, sim::StreamId::SeeNoiseBase, static_cast<int>(i));
 
@@ -162,27 +175,47 @@ void replay(const Trace& t, const std::vector<Phase>& phases, bool build, std::u
     }
   };
 
+  struct RoundSees final : sim::CycleDriver {
+    const Trace& t;
+    const std::vector<Phase>& phases;
+    const std::vector<std::size_t>& index_of_slot;
+    decltype(tries)& see_tries;
+    int r = 0;
+    RoundSees(const Trace& trace, const std::vector<Phase>& ph, const std::vector<std::size_t>& index, decltype(tries)& st)
+        : t(trace), phases(ph), index_of_slot(index), see_tries(st) {}
+    const sim::Player& player(const sim::Match& m, std::size_t i) const {
+      return m.world().players[static_cast<std::size_t>(t.players[i].slot)];
+    }
+
+    void before_commands(sim::Match& m) override {
+      for (const auto& c : t.rounds[static_cast<std::size_t>(r)].trainer) apply_trainer(m.sim(), c);
+    }
+    void decide(const sim::Match&, int slot, sim::Commands& out) override {
+      out = t.rounds[static_cast<std::size_t>(r)].commands[index_of_slot[static_cast<std::size_t>(slot)]];
+    }
+    void after_commands(sim::Match& m) override {
+      if (r == 0) {
+        for (std::size_t i = 0; i < t.players.size(); ++i)
+          m.sim().world().players[static_cast<std::size_t>(t.players[i].slot)].see_counter = phases[i].counter;
+      }
+      // Classic tries between the commands and the next step: they arrive before round r+1's sense_body.
+      for (std::size_t i = 0; i < t.players.size(); ++i) {
+        if (player(m, i).synch_see) continue;
+        see_tries(i, sim::classic_see_tries(r + phases[i].grid).after_commands, true, r + 1);
+      }
+    }
+    void after_step(sim::Match& m) override {
+      for (std::size_t i = 0; i < t.players.size(); ++i) {
+        const int count = player(m, i).synch_see ? 1 : sim::classic_see_tries(r + 1 + phases[i].grid).after_step;
+        see_tries(i, count, false, r + 1);
+      }
+    }
+  } driver(t, phases, index_of_slot, tries);
+
   const int last = static_cast<int>(t.rounds.size()) - 1;
   for (int r = 0; r < last; ++r) {
-    const auto& round = t.rounds[static_cast<std::size_t>(r)];
-    for (const auto& c : round.trainer) apply_trainer(s, c);
-    for (std::size_t i = 0; i < t.players.size(); ++i) s.execute(t.players[i].slot, round.commands[i]);
-    if (r == 0) {
-      for (std::size_t i = 0; i < t.players.size(); ++i)
-        s.world().players[static_cast<std::size_t>(t.players[i].slot)].see_counter = phases[i].counter;
-    }
-    // Classic tries between the commands and the next step: they arrive before round r+1's sense_body.
-    for (std::size_t i = 0; i < t.players.size(); ++i) {
-      const sim::Player& p = s.world().players[static_cast<std::size_t>(t.players[i].slot)];
-      if (p.synch_see) continue;
-      tries(i, sim::classic_see_tries(r + phases[i].grid).after_commands, true, r + 1);
-    }
-    s.step();
-    for (std::size_t i = 0; i < t.players.size(); ++i) {
-      const sim::Player& p = s.world().players[static_cast<std::size_t>(t.players[i].slot)];
-      const int count = p.synch_see ? 1 : sim::classic_see_tries(r + 1 + phases[i].grid).after_step;
-      tries(i, count, false, r + 1);
-    }
+    driver.r = r;
+    match.play_cycle(driver);
   }
 }
 

@@ -13,9 +13,10 @@
 
 #include "agents/registry.hpp"
 #include "sim/config.hpp"
-#include "sim/perceive.hpp"
+#include "agents/match_players.hpp"
+#include "sim/match.hpp"
 #include "sim/rcg_writer.hpp"
-#include "tools/lib/agent_input.hpp"
+#include "sim/state_file.hpp"
 
 namespace pitch {
 namespace {
@@ -78,14 +79,6 @@ fs::path executable_dir() {
   return ec ? fs::path() : exe.parent_path();
 }
 
-// The referee messages of the last step, as every enabled player heard them.
-const std::vector<sim::Hear>& referee_messages(const sim::Perception& perception, const sim::World& world) {
-  static const std::vector<sim::Hear> kNone;
-  for (int slot = 0; slot < sim::kNumPlayers; ++slot)
-    if (world.players[static_cast<std::size_t>(slot)].enabled) return perception.percept(slot).referee;
-  return kNone;
-}
-
 }  // namespace
 
 std::string resolve_config_dir(const std::string& config_dir) {
@@ -141,25 +134,55 @@ std::optional<std::array<int, 11>> parse_team_types(const std::string& text, con
   return out;
 }
 
-MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
-  const auto started = std::chrono::steady_clock::now();
+namespace {
 
-  // --- set-up: every bad input is found here, before the first step -----------------
-  std::unique_ptr<agents::Team> teams[2];
-  try {
-    teams[0] = agents::make_team(config.left_team);
-    teams[1] = agents::make_team(config.right_team);
-  } catch (const agents::UnknownTeam& e) {
-    throw MatchInputError(e.what());
+// The runner's part of each cycle: the agents decide (agents::MatchPlayers); after the step
+// the game log, the drop-ball count, the state snapshot and the caller's observer.
+class Runner final : public agents::MatchPlayers {
+ public:
+  Runner(agents::MatchPlayers players, const sim::Params& params, std::optional<sim::RcgWriter>& log,
+         const MatchConfig& config, std::uint64_t seed, const StepObserver& observer, MatchResult& result)
+      : agents::MatchPlayers(std::move(players)), params_(params), log_(log), config_(config), seed_(seed),
+        observer_(observer), result_(result) {}
+
+  void after_step(sim::Match& match) override {
+    const sim::World& world = match.world();
+    // The announcements of this cycle, which every enabled player hears with its next percepts.
+    for (const sim::RefereeMessage& m : match.sim().announcements()) {
+      if (m.text == "drop_ball") ++result_.drop_balls;
+      if (log_ && params_.server.record_messages)
+        log_->write_message(m.time, sim::kRcgMessageBoard, "(referee " + m.text + ")");
+    }
+    if (log_) log_->write_cycle(world, params_);
+    if (!config_.save_state.empty() && !saved_ && world.time >= config_.save_at) {
+      try {
+        sim::write_match_state(config_.save_state, match, seed_);
+      } catch (const sim::StateFileError& e) {
+        throw MatchInputError(e.what());
+      }
+      saved_ = true;
+    }
+    if (observer_) observer_(match.sim());
   }
-  const sim::Params params = match_params(config);
-  const sim::ServerParams& sp = params.server;
 
+ private:
+  const sim::Params& params_;
+  std::optional<sim::RcgWriter>& log_;
+  const MatchConfig& config_;
+  std::uint64_t seed_;
+  const StepObserver& observer_;
+  MatchResult& result_;
+  bool saved_ = false;
+};
+
+// A new match as rcss auto mode starts one: 2×11 players connected (unum 1 the goalie),
+// the teams named, their types fixed where the configuration says so.
+sim::Match new_match(const MatchConfig& config, const sim::Params& params,
+                     const std::array<const agents::Team*, 2>& teams) {
   sim::Simulator sim(params, config.seed);
   const sim::Side sides[2] = {sim::Side::Left, sim::Side::Right};
-  std::vector<std::unique_ptr<agents::Agent>> agents_by_slot;
   for (int t = 0; t < 2; ++t) {
-    sim.set_team_name(sides[t], teams[t]->name());
+    sim.set_team_name(sides[t], teams[static_cast<std::size_t>(t)]->name());
     for (int unum = 1; unum <= sim::kTeamSize; ++unum) sim.connect(sides[t], unum, unum == 1);
     const std::string& types_text = t == 0 ? config.left_types : config.right_types;
     const auto types = parse_team_types(types_text, t == 0 ? "--left-types" : "--right-types");
@@ -171,15 +194,45 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
                               "': " + e.what());
       }
     }
-    for (auto& agent : teams[t]->make_squad(sides[t], config.seed)) agents_by_slot.push_back(std::move(agent));
   }
+  return sim::Match(std::move(sim), config.seed);
+}
+
+}  // namespace
+
+MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
+  const auto started = std::chrono::steady_clock::now();
+
+  // --- set-up: every bad input is found here, before the first step -----------------
+  std::unique_ptr<agents::Team> teams[2];
+  try {
+    teams[0] = agents::make_team(config.left_team);
+    teams[1] = agents::make_team(config.right_team);
+  } catch (const agents::UnknownTeam& e) {
+    throw MatchInputError(e.what());
+  }
+  std::optional<sim::Match> match;
+  std::uint64_t seed = config.seed;
+  if (!config.from_state.empty()) {
+    try {
+      sim::SavedMatch saved = sim::read_match_state(config.from_state);
+      seed = saved.seed;
+      match.emplace(std::move(saved.match));
+    } catch (const sim::StateFileError& e) {
+      throw MatchInputError(e.what());
+    }
+  } else {
+    match.emplace(new_match(config, match_params(config), {teams[0].get(), teams[1].get()}));
+  }
+  const sim::Params& params = match->sim().params();
+  const sim::ServerParams& sp = params.server;
 
   const LogPlan plan = plan_log(config, sp);
   std::optional<sim::RcgWriter> log;
   if (plan.enabled) {
     try {
       log.emplace(plan.open_path, sp.game_log_version == 5 ? 5 : 6);
-      log->write_header(params, sim.types());
+      log->write_header(params, match->sim().types());
     } catch (const sim::RcgWriteError& e) {
       throw MatchInputError(std::string("cannot write the game log: ") + e.what());
     }
@@ -187,56 +240,24 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
 
   // --- the match ----------------------------------------------------------------------
   MatchResult result;
-  result.seed = config.seed;
-  const sim::World& world = sim.world();
+  result.seed = seed;
+  Runner runner(agents::MatchPlayers(*teams[0], *teams[1], seed), params, log, config, seed, observer, result);
+  const sim::World& world = match->world();
   // A referee that never reaches time_over is a bug; stop instead of spinning forever.
   const long max_steps = 10L * (static_cast<long>(sp.half_time_cycles()) * sp.nr_normal_halfs +
                                 static_cast<long>(sp.extra_half_time_cycles()) * sp.nr_extra_halfs) +
                          100000L;
-  int waited_before_kick_off = 0;
-  std::array<sim::Commands, sim::kNumPlayers> commands;
-  std::array<int, sim::kNumPlayers> order{};
-  for (int slot = 0; slot < sim::kNumPlayers; ++slot) order[static_cast<std::size_t>(slot)] = slot;
-  sim::Rng order_rng(config.seed, sim::StreamId::CommandOrder);
-  // What each player receives after each step; before the first step nothing has arrived.
-  sim::Perception perception(config.seed);
-  bool sensed = false;
+  const long first_step = match->steps();
   while (world.mode != sim::PlayMode::TimeOver) {
-    // Every agent decides on its own percept; then the commands reach the server in a seeded
-    // random order, as rcssserver receives its clients in an order set by timing: a fixed order
-    // would let one side's catch or kick always act first when both act in the same cycle.
-    for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
-      const agents::AgentInput input = make_agent_input(sim, sensed ? &perception : nullptr, slot);
-      commands[static_cast<std::size_t>(slot)].clear();
-      agents_by_slot[static_cast<std::size_t>(slot)]->act(input, commands[static_cast<std::size_t>(slot)]);
-    }
-    order_rng.shuffle(order.begin(), order.end());
-    for (int slot : order) sim.execute(slot, commands[static_cast<std::size_t>(slot)]);
-    // rcss auto mode: kick off once kick_off_wait steps have passed in before_kick_off,
-    // at time 0 and at every half boundary (spec §7.2).
-    if (world.mode == sim::PlayMode::BeforeKickOff) {
-      if (waited_before_kick_off >= sp.kick_off_wait) {
-        sim.kick_off();
-        waited_before_kick_off = 0;
-      } else {
-        ++waited_before_kick_off;
-      }
-    }
-    sim.step();
-    ++result.steps;
-    perception.sense(sim);
-    sensed = true;
-    // Perception drains the announcements; every enabled player hears all of them.
-    for (const sim::Hear& m : referee_messages(perception, world)) {
-      if (m.message == "drop_ball") ++result.drop_balls;
-      if (log && sp.record_messages) log->write_message(m.time, sim::kRcgMessageBoard, "(referee " + m.message + ")");
-    }
-    if (log) log->write_cycle(world, params);
-    if (observer) observer(sim);
+    match->play_cycle(runner);
+    result.steps = match->steps() - first_step;
     if (result.steps > max_steps)
       throw std::runtime_error(fmt::format("match did not reach time_over after {} steps (time {}, mode {})",
                                            result.steps, world.time, sim::playmode_name(world.mode)));
   }
+  if (!config.save_state.empty() && world.time < config.save_at)
+    throw MatchInputError(fmt::format("--save-at {}: the match ended at cycle {}; no state was saved",
+                                      config.save_at, world.time));
 
   if (log) {
     sim::RcgCloseInfo info;

@@ -35,6 +35,12 @@ struct MatchConfig {
   /// one type id for all eleven ("0", the default), or eleven comma-separated ids for unums 1..11.
   std::string left_types = "0";
   std::string right_types = "0";
+  /// Start from this saved state (sim/state_file.hpp) instead of a new match: its model,
+  /// teams' names, seed and state; the agents start afresh, as clients that reconnect.
+  std::string from_state;
+  /// Write the state to this file after the first step that reaches game time save_at.
+  std::string save_state;
+  int save_at = 0;
 };
 
 /// Parses a team type configuration (see MatchConfig::left_types); nullopt for "auto".
@@ -56,7 +62,7 @@ struct MatchResult {
   std::string log_path;                 ///< the rcg written; empty when none
 };
 
-/// Called after every step (after the log record is written).
+/// Called after every step (after the log record is written), before the step is sensed.
 using StepObserver = std::function<void(const sim::Simulator&)>;
 
 /// The config directory to use: `config_dir` when given, else the first of ./configs,
@@ -67,10 +73,10 @@ std::string resolve_config_dir(const std::string& config_dir);
 /// Defaults, config files and overrides, as the match will use them. Throws MatchInputError.
 sim::Params match_params(const MatchConfig& config);
 
-/// Plays the match to time_over: connects 2×11 players (unum 1 goalie), names the teams,
-/// kicks off at every half boundary, and each cycle runs every agent in slot order
-/// (act, then execute) before the step. Same config and seed give a byte-identical log.
-/// Throws MatchInputError for bad input found before the first step.
+/// Plays the match to time_over (sim::Match::play_cycle, with the agents deciding): connects
+/// 2×11 players (unum 1 goalie), names the teams, kicks off at every half boundary. Same
+/// config and seed give a byte-identical log. Throws MatchInputError for bad input found
+/// before the first step (and for a state that cannot be saved).
 MatchResult run_match(const MatchConfig& config, const StepObserver& observer = {});
 
 /// The one result line `pitch match` prints.

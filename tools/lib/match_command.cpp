@@ -58,6 +58,21 @@ void add_match_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--right-types", config->right_types, "right player types, as --left-types")
       ->capture_default_str();
+  CLI::Option* from_state =
+      cmd->add_option("--from-state", config->from_state,
+                      "play on from a saved match state (its parameters, types, seed and state; "
+                      "the agents start afresh)")
+          ->check(CLI::ExistingFile);
+  from_state->excludes(cmd->get_option("--seed"))
+      ->excludes(cmd->get_option("--config-dir"))
+      ->excludes(cmd->get_option("--left-types"))
+      ->excludes(cmd->get_option("--right-types"));
+  CLI::Option* save_state = cmd->add_option(
+      "--save-state", config->save_state, "write the match state to this file at the cycle --save-at (see --from-state)");
+  cmd->add_option("--save-at", config->save_at, "the game cycle at which --save-state saves (after its first step)")
+      ->needs(save_state)
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
   cmd->add_option("--frames", frames->dir, "write PNG frames of the match to this directory while it plays");
   cmd->add_option("--every", frames->every, "a frame every N cycles (default with --frames alone: 1)");
   cmd->add_option("--snapshot", frames->snapshots, "frames at these cycles, e.g. 1500,3000");
@@ -66,6 +81,9 @@ void add_match_command(CLI::App& app) {
   cmd->callback([cmd, config, frames] {
     try {
       config->overrides = parameter_overrides(cmd->remaining());
+      if (!config->from_state.empty() && !config->overrides.empty())
+        throw std::invalid_argument("--from-state: the parameters come from the state file; '" +
+                                    config->overrides.front() + "' cannot change them");
     } catch (const std::invalid_argument& e) {
       std::cerr << "pitch match: " << e.what() << "\n";
       throw CLI::RuntimeError(kExitBadInput);

@@ -1,12 +1,12 @@
-#include "tools/lib/agent_input.hpp"
+#include "agents/agent_input.hpp"
 
 #include "sim/fullstate.hpp"
 
-namespace pitch {
+namespace agents {
 
-agents::AgentInput make_agent_input(const sim::Simulator& sim, const sim::Perception* perception, int slot) {
+AgentInput make_agent_input(const sim::Simulator& sim, const sim::Perception* perception, int slot) {
   const sim::World& world = sim.world();
-  agents::AgentInput input;
+  AgentInput input;
   input.params = &sim.params();
   input.types = &sim.types();
   input.side = slot < sim::kTeamSize ? sim::Side::Left : sim::Side::Right;
@@ -25,4 +25,4 @@ agents::AgentInput make_agent_input(const sim::Simulator& sim, const sim::Percep
   return input;
 }
 
-}  // namespace pitch
+}  // namespace agents

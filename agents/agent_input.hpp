@@ -1,4 +1,4 @@
-// What the match runner hands one agent each cycle: the connection facts and the percept
+// What a match hands one agent each cycle: the connection facts and the percept
 // the player received after the last step, and the fullstate message only where the server
 // sends it (server::fullstate_l / fullstate_r). Nothing here points into the true world.
 #pragma once
@@ -6,10 +6,10 @@
 #include "sim/perceive.hpp"
 #include "sim/simulator.hpp"
 
-namespace pitch {
+namespace agents {
 
 /// The input of player `slot`. `perception` holds the percepts of the last step, or is
 /// nullptr before the first step (only the connection messages have arrived then).
-agents::AgentInput make_agent_input(const sim::Simulator& sim, const sim::Perception* perception, int slot);
+AgentInput make_agent_input(const sim::Simulator& sim, const sim::Perception* perception, int slot);
 
-}  // namespace pitch
+}  // namespace agents
