@@ -104,6 +104,7 @@ class Path {
 class Writer {
  public:
   static constexpr bool mutates = false;
+  static constexpr bool names = true;
   void enter(std::string_view name) { path_.enter(name); }
   void leave() { path_.leave(); }
   template <class T>
@@ -222,6 +223,7 @@ void parse_value(Lines& lines, const std::string& key, const std::string& text, 
 class Reader {
  public:
   static constexpr bool mutates = true;
+  static constexpr bool names = true;
   explicit Reader(Lines& lines) : lines_(lines) {}
   void enter(std::string_view name) { path_.enter(name); }
   void leave() { path_.leave(); }

@@ -36,6 +36,7 @@ class Fnv1a64 {
 class StateHasher {
  public:
   static constexpr bool mutates = false;
+  static constexpr bool names = false;
   void enter(std::string_view) {}
   void leave() {}
   template <class T>

@@ -4,6 +4,7 @@
 //
 // A visitor V provides
 //   static constexpr bool mutates;            // true when it writes the members (reading a file)
+//   static constexpr bool names;              // true when it uses the names (files, messages)
 //   void enter(std::string_view name);        // a nested value begins
 //   void leave();                             // ... and ends
 //   template <class T> void leaf(std::string_view name, T& value);
@@ -58,7 +59,11 @@ struct IsSet<std::set<T>> : std::true_type {};
 template <class V, class T>
 void visit_elements(V& v, T& container) {
   std::size_t i = 0;
-  for (auto& e : container) visit(v, std::to_string(i++), e);
+  for (auto& e : container) {
+    // Element names ("0", "1", ...) are made only for visitors that read names.
+    if constexpr (V::names) visit(v, std::to_string(i++), e);
+    else visit(v, std::string_view(), e);
+  }
 }
 }  // namespace detail
 

@@ -157,6 +157,7 @@ TEST(Match, SenseDoesNotChangeWhatFollows) {
 // Changes the k-th leaf of the walk (counting from 0) and counts the leaves.
 struct Perturb {
   static constexpr bool mutates = true;
+  static constexpr bool names = false;
   long target = -1;
   long seen = 0;
   void enter(std::string_view) {}

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -254,6 +256,19 @@ TEST(Bench, SignatureIsStableRunToRun) {
     EXPECT_EQ(a.matches[i].result.cycles, 600);
   }
   EXPECT_NE(a.matches[0].signature, a.matches[1].signature);
+}
+
+// The behaviour signature, pinned (as Stockfish pins its bench node count): any change of
+// behaviour anywhere in a match changes it, and the commit that makes the change updates this
+// value and names the old and new signatures in its message.
+TEST(Bench, SignatureIsPinned) {
+  const pitch::BenchResult b = pitch::run_bench();
+  EXPECT_EQ(fmt::format("{:016x}", b.signature), "2bd9f7254c55673b");
+  // The bench matches score, so goals and the restarts after them are in the signature.
+  int goals = 0;
+  for (const auto& m : b.matches) goals += m.result.score[0] + m.result.score[1];
+  EXPECT_GE(goals, 3);
+  EXPECT_EQ(b.steps, 2700);
 }
 
 TEST(Match, SavedStatePlaysOn) {

@@ -2,13 +2,16 @@
 
 #include <chrono>
 
-#include "tools/lib/world_hash.hpp"
+#include "sim/match.hpp"
+#include "sim/state_hash.hpp"
 
 namespace pitch {
 
 std::vector<MatchConfig> bench_matches() {
   std::vector<MatchConfig> out;
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
+  // Seeds whose short matches score (0-1, 1-2, 2-0), so that goals, kick-offs after them and
+  // both teams' attacks are in the signature.
+  for (std::uint64_t seed : {5u, 7u, 12u}) {
     MatchConfig c;
     c.left_team = "chaser";
     c.right_team = "chaser";
@@ -26,13 +29,14 @@ std::vector<MatchConfig> bench_matches() {
 BenchResult run_bench() {
   const auto started = std::chrono::steady_clock::now();
   BenchResult bench;
-  WorldHash all;
+  sim::Fnv1a64 all;
   for (const MatchConfig& config : bench_matches()) {
-    WorldHash one;
+    sim::Fnv1a64 one;
     BenchMatch m;
     m.result = run_match(config, [&](const sim::Simulator& sim) {
-      one.add(sim.world());
-      all.add(sim.world());
+      const std::uint64_t h = sim::state_hash(sim);
+      one.add_u64(h);
+      all.add_u64(h);
     });
     m.signature = one.value();
     bench.steps += m.result.steps;

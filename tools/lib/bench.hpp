@@ -1,5 +1,7 @@
 // `pitch bench`: a fixed set of seeded short matches whose state hash is the
-// behaviour signature. A change in the signature is a change in behaviour.
+// behaviour signature. A change in the signature is a change in behaviour; the value is
+// pinned in tests/tools/match_test.cpp (Bench.SignatureIsPinned) and changes in the commit
+// that changes behaviour, which names it.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -23,11 +25,13 @@ struct BenchResult {
   double wall_seconds = 0.0;
 };
 
-/// The bench matches: chaser vs chaser, seeds 1, 2 and 3, 600 cycles each
-/// (server::half_time=30, no extra time, no shoot-out), rcss defaults (no config files), no log.
+/// The bench matches: chaser vs chaser, seeds 5, 7 and 12 (matches with goals for both
+/// sides), 600 cycles each (server::half_time=30, no extra time, no shoot-out), rcss defaults
+/// (no config files), no log.
 std::vector<MatchConfig> bench_matches();
 
-/// Plays the bench matches in order and hashes every step's world state.
+/// Plays the bench matches in order and hashes every step's whole simulator state
+/// (sim::state_hash: world, physics stream, referees, pending messages).
 BenchResult run_bench();
 
 }  // namespace pitch
