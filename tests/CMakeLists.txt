@@ -1,17 +1,26 @@
 include(GoogleTest)
-# One test executable per library folder; data under tests/data.
-foreach(suite sim agents planner render tools)
-  file(GLOB_RECURSE SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
-  if(SUITE_SOURCES)
-    add_executable(test_${suite} ${SUITE_SOURCES})
-    target_link_libraries(test_${suite} PRIVATE pitch_tools GTest::gtest GTest::gtest_main)
-    target_compile_definitions(test_${suite} PRIVATE PITCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                               PITCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-    # End-to-end tests run the pitch binary itself.
-    add_dependencies(test_${suite} pitch_bin)
-  endif()
-endforeach()
+# One test executable per library, linking only that library (and the one it is tested
+# through, where a suite needs real matches: named below); data under tests/data. Suites that
+# run the pitch binary end to end depend on it being built.
+function(pitch_test_suite suite)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
+  add_executable(test_${suite} ${sources})
+  target_link_libraries(test_${suite} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${suite} PRIVATE PITCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                             PITCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  add_dependencies(test_${suite} pitch_bin)
+endfunction()
+
+pitch_test_suite(sim sim nlohmann_json::nlohmann_json)
+pitch_test_suite(planner planner)
+pitch_test_suite(agents agents)
+pitch_test_suite(render render Threads::Threads)
+pitch_test_suite(match pitch_match)
+pitch_test_suite(batch pitch_batch)
+pitch_test_suite(conform pitch_conform)
+pitch_test_suite(render_jobs pitch_render_jobs pitch_match)  # logs and live frames of real matches
+pitch_test_suite(taxi pitch_taxi)
 
 # The conformance replay of the recorded rcssserver traces, through the real command.
 add_test(NAME conform_rcss COMMAND pitch_bin conform ${CMAKE_CURRENT_SOURCE_DIR}/data/rcss)

@@ -11,7 +11,7 @@
 #include "agents/chaser/formation.hpp"
 #include "sim/rcg_writer.hpp"
 #include "sim/simulator.hpp"
-#include "tools/lib/match.hpp"
+#include "tools/match/match.hpp"
 
 namespace {
 

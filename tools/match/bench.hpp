@@ -1,0 +1,37 @@
+// `pitch bench`: a fixed set of seeded short matches whose state hash is the
+// behaviour signature. A change in the signature is a change in behaviour; the value is
+// pinned in tests/tools/match_test.cpp (Bench.SignatureIsPinned) and changes in the commit
+// that changes behaviour, which names it.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tools/match/match.hpp"
+
+namespace pitch {
+
+/// One bench match and its own signature.
+struct BenchMatch {
+  MatchResult result;
+  std::uint64_t signature = 0;
+};
+
+/// All bench matches and the combined signature (one hash over every step of every match).
+struct BenchResult {
+  std::vector<BenchMatch> matches;
+  std::uint64_t signature = 0;
+  long steps = 0;
+  double wall_seconds = 0.0;
+};
+
+/// The bench matches: chaser vs chaser, seeds 5, 7 and 12 (matches with goals for both
+/// sides), 600 cycles each (server::half_time=30, no extra time, no shoot-out), rcss defaults
+/// (no config files), no log.
+std::vector<MatchConfig> bench_matches();
+
+/// Plays the bench matches in order and hashes every step's whole simulator state
+/// (sim::state_hash: world, physics stream, referees, pending messages).
+BenchResult run_bench();
+
+}  // namespace pitch

@@ -1,0 +1,29 @@
+#include "tools/match/overrides.hpp"
+
+namespace pitch {
+namespace {
+
+bool is_param_key(const std::string& s) { return s.rfind("server::", 0) == 0 || s.rfind("player::", 0) == 0; }
+
+}  // namespace
+
+std::vector<std::string> parameter_overrides(const std::vector<std::string>& extras) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    std::string arg = extras[i];
+    std::size_t dashes = 0;
+    while (dashes < arg.size() && dashes < 2 && arg[dashes] == '-') ++dashes;
+    arg.erase(0, dashes);
+    if (!is_param_key(arg))
+      throw std::invalid_argument("unexpected argument '" + extras[i] +
+                                  "' (expected server::name=value or player::name=value)");
+    if (arg.find('=') == std::string::npos) {
+      if (i + 1 >= extras.size()) throw std::invalid_argument("parameter '" + extras[i] + "' has no value");
+      arg += "=" + extras[++i];
+    }
+    out.push_back(arg);
+  }
+  return out;
+}
+
+}  // namespace pitch
