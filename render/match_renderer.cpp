@@ -6,20 +6,17 @@
 #include <cmath>
 #include <string>
 
+#include "sim/field.hpp"
 #include "sim/landmarks.hpp"
 #include "sim/playmode.hpp"
-#include "sim/referee_geometry.hpp"
 
 namespace render {
 namespace {
 
-namespace g = sim::referee;
+namespace g = sim::field;
 
-constexpr double kHalfLength = g::kPitchLength / 2.0;
-constexpr double kHalfWidth = g::kPitchWidth / 2.0;
-constexpr double kPenaltySpotDist = 11.0;  // rcss PENALTY_SPOT_DIST
-constexpr double kCornerArcR = 1.0;        // rcss CORNER_ARC_R
-constexpr double kGoalDepth = 2.44;        // rcss GOAL_DEPTH
+constexpr double kHalfLength = g::kPitchHalfLength;
+constexpr double kHalfWidth = g::kPitchHalfWidth;
 constexpr double kMarginX = 6.0;           // room for the goals and the x = ±57.5 flags
 constexpr double kMarginY = 5.5;           // room for the y = ±39 flags
 constexpr double kStripe = 7.5;            // 14 mowing stripes over the length
@@ -125,27 +122,27 @@ void MatchRenderer::Impl::draw_pitch(const Frame& f) {
                    {-kHalfLength, kHalfWidth}},
                   lw, lc, true);
   canvas.line({0, -kHalfWidth}, {0, kHalfWidth}, lw, lc);
-  canvas.circle({0, 0}, g::kKickOffClearDistance, lw, lc);
+  canvas.circle({0, 0}, g::kCenterCircleRadius, lw, lc);
   canvas.disc({0, 0}, std::max(0.25, 2.0 / ppm), lc);
   for (double s : {-1.0, 1.0}) {
     const double gx = s * kHalfLength;
     // Penalty area, goal area (open rectangles on the goal line).
-    const double pax = gx - s * g::kPenaltyAreaLength, pay = g::kPenaltyAreaWidth / 2.0;
+    const double pax = gx - s * g::kPenaltyAreaLength, pay = g::kPenaltyAreaHalfWidth;
     canvas.polyline({{gx, -pay}, {pax, -pay}, {pax, pay}, {gx, pay}}, lw, lc);
-    const double gax = gx - s * g::kGoalAreaLength, gay = g::kGoalAreaWidth / 2.0;
+    const double gax = gx - s * g::kGoalAreaLength, gay = g::kGoalAreaHalfWidth;
     canvas.polyline({{gx, -gay}, {gax, -gay}, {gax, gay}, {gx, gay}}, lw, lc);
     // Penalty spot and the arc outside the area (radius 9.15 around the spot).
-    const double spot = gx - s * kPenaltySpotDist;
+    const double spot = gx - s * g::kPenaltySpotDist;
     canvas.disc({spot, 0}, std::max(0.2, 1.6 / ppm), lc);
-    const double half = std::acos((g::kPenaltyAreaLength - kPenaltySpotDist) / g::kKickOffClearDistance) * kRad2Deg;
+    const double half = std::acos((g::kPenaltyAreaLength - g::kPenaltySpotDist) / g::kCenterCircleRadius) * kRad2Deg;
     const double facing = s < 0 ? 0.0 : 180.0;
-    canvas.arc({spot, 0}, g::kKickOffClearDistance, facing - half, facing + half, lw, lc);
+    canvas.arc({spot, 0}, g::kCenterCircleRadius, facing - half, facing + half, lw, lc);
   }
   // Corner arcs, each inside its quarter (angles counter-clockwise in view coordinates, y down).
-  canvas.arc({-kHalfLength, -kHalfWidth}, kCornerArcR, 0, 90, lw, lc);
-  canvas.arc({kHalfLength, -kHalfWidth}, kCornerArcR, 90, 180, lw, lc);
-  canvas.arc({kHalfLength, kHalfWidth}, kCornerArcR, 180, 270, lw, lc);
-  canvas.arc({-kHalfLength, kHalfWidth}, kCornerArcR, 270, 360, lw, lc);
+  canvas.arc({-kHalfLength, -kHalfWidth}, g::kCornerArcRadius, 0, 90, lw, lc);
+  canvas.arc({kHalfLength, -kHalfWidth}, g::kCornerArcRadius, 90, 180, lw, lc);
+  canvas.arc({kHalfLength, kHalfWidth}, g::kCornerArcRadius, 180, 270, lw, lc);
+  canvas.arc({-kHalfLength, kHalfWidth}, g::kCornerArcRadius, 270, 360, lw, lc);
   draw_goal(-1.0, f.goal_width);
   draw_goal(1.0, f.goal_width);
   if (options.flags) draw_flags();
@@ -153,7 +150,7 @@ void MatchRenderer::Impl::draw_pitch(const Frame& f) {
 
 void MatchRenderer::Impl::draw_goal(double s, double goal_width) {
   const Palette& pal = options.palette;
-  const double gx = s * kHalfLength, back = gx + s * kGoalDepth, hw = goal_width / 2.0;
+  const double gx = s * kHalfLength, back = gx + s * g::kGoalDepth, hw = goal_width / 2.0;
   canvas.rect({std::min(gx, back), -hw}, {std::max(gx, back), hw}, pal.goal);
   // The net: a few light lines across the goal's depth.
   const Color net = with_alpha(pal.lines, 70);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/match_renderer.hpp"
+#include "sim/field.hpp"
 #include "sim/vec2.hpp"
 
 namespace render {
@@ -59,7 +60,9 @@ struct TargetOverlay : Overlay {
 
 /// A grid of values over a rectangle of the pitch, through a colour ramp, under the players.
 struct HeatMapOverlay : Overlay {
-  double x0 = -52.5, y0 = -34.0, x1 = 52.5, y1 = 34.0;  ///< the covered rectangle (m)
+  /// The covered rectangle (m); the whole pitch by default.
+  double x0 = -sim::field::kPitchHalfLength, y0 = -sim::field::kPitchHalfWidth;
+  double x1 = sim::field::kPitchHalfLength, y1 = sim::field::kPitchHalfWidth;
   int cols = 0, rows = 0;
   std::vector<double> values;  ///< rows × cols, row 0 at y0, column 0 at x0; NaN cells are skipped
   double lo = 0.0, hi = 0.0;   ///< the ramp's range; lo == hi: the values' own min and max

@@ -1,17 +1,18 @@
 // Goal-post bounces of the ball and the players inside the integrator (spec §6.3, Q9).
 #include <cmath>
 
+#include "sim/field.hpp"
 #include "sim/simulator.hpp"
 
 namespace sim {
 namespace {
 
-constexpr double kGoalPostRadius = 0.06;
-constexpr double kHalfPitchLength = 52.5;
+using field::kGoalPostRadius;
+using field::kPitchHalfLength;
 
 /// The post nearest to `p`, chosen by the signs of x and y.
 Vec2 nearest_post(Vec2 p, double goal_width) {
-  return {(p.x >= 0.0 ? 1.0 : -1.0) * (kHalfPitchLength - kGoalPostRadius),
+  return {(p.x >= 0.0 ? 1.0 : -1.0) * (kPitchHalfLength - kGoalPostRadius),
           (p.y >= 0.0 ? 1.0 : -1.0) * (goal_width * 0.5 + kGoalPostRadius)};
 }
 
@@ -34,7 +35,7 @@ void Simulator::goal_posts(Vec2& pos, Vec2& vel, Vec2& disp, double size, Player
   const double goal_width = params_.server.goal_width;
   const double radius = kGoalPostRadius + size;
   // Far from both goal lines over the whole step: no post can be touched (exact early out).
-  const double reach_x = kHalfPitchLength - kGoalPostRadius - radius;
+  const double reach_x = kPitchHalfLength - kGoalPostRadius - radius;
   if (std::fabs(pos.x) < reach_x && std::fabs(pos.x + disp.x) < reach_x) return;
   auto record = [&]() {
     if (player) {

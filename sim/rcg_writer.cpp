@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "sim/field.hpp"
 #include "sim/params_list.hpp"
 
 namespace sim {
@@ -24,9 +25,6 @@ inline double q(double v, double step) { return std::rint(v / step) * step; }
 
 constexpr double kPrec = 0.0001;   // positions, velocities, arm target, focus
 constexpr double kDPrec = 0.001;   // angles
-
-// Pitch half width (spec §1.2, a compile-time constant in rcss).
-constexpr double kPitchHalfWidth = 34.0;
 
 inline void put(std::string& out, char c) { out.push_back(c); }
 inline void put(std::string& out, std::string_view s) { out.append(s.data(), s.size()); }
@@ -113,7 +111,7 @@ void append_disconnected(std::string& out, const Player& p, const Params& params
   append_player_head(out, p, 0, 0);
   const double x = (p.side == Side::Right ? 3.0 : -3.0) * p.unum;
   num(out, q(x, kPrec));
-  num(out, q(-kPitchHalfWidth - 3.0, kPrec));
+  num(out, q(-field::kPitchHalfWidth - 3.0, kPrec));
   put(out, " 0 0 0 0 (v h");
   num(out, q(params.server.visible_angle, kDPrec));
   put(out, ')');

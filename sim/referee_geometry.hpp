@@ -1,23 +1,25 @@
-// Pitch geometry the referees use (spec §1.2): the compile-time field constants,
-// rectangles and circles with rcss's inclusive containment and nearest-edge rules,
-// and the ball-relocation helpers (truncateToPitch, moveOutOfPenalty, ...).
+// Pitch geometry the referees use (spec §1.2): the field constants of sim/field.hpp under
+// the names the referees use, rectangles and circles with rcss's inclusive containment and
+// nearest-edge rules, and the ball-relocation helpers (truncateToPitch, moveOutOfPenalty, ...).
 #pragma once
 
+#include "sim/field.hpp"
 #include "sim/playmode.hpp"
 #include "sim/rng.hpp"
 #include "sim/vec2.hpp"
 
 namespace sim::referee {
 
-inline constexpr double kPitchLength = 105.0;
-inline constexpr double kPitchWidth = 68.0;
-inline constexpr double kPitchMargin = 5.0;
-inline constexpr double kKickOffClearDistance = 9.15;  ///< CENTER_CIRCLE_R
-inline constexpr double kPenaltyAreaLength = 16.5;
-inline constexpr double kPenaltyAreaWidth = 40.32;
-inline constexpr double kGoalAreaLength = 5.5;
-inline constexpr double kGoalAreaWidth = 18.32;
-inline constexpr double kGoalPostRadius = 0.06;
+using field::kGoalAreaLength;
+using field::kGoalAreaWidth;
+using field::kGoalPostRadius;
+using field::kPenaltyAreaLength;
+using field::kPenaltyAreaWidth;
+using field::kPitchLength;
+using field::kPitchMargin;
+using field::kPitchWidth;
+/// The distance kept from the ball at kick-offs and free kicks: rcss CENTER_CIRCLE_R.
+inline constexpr double kKickOffClearDistance = field::kCenterCircleRadius;
 
 /// rcss RArea: an axis-aligned rectangle; "top" is the smaller y.
 struct Rect {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/field.hpp"
 #include "sim/landmarks.hpp"
 #include "sim/perceive.hpp"
 
@@ -278,7 +279,6 @@ void add_player(const Observer& o, Rng& rng, const Player& other, int point_to_d
 /// One line (spec §8.6); false when it is not seen.
 bool add_line(const Observer& o, int id, See& out) {
   const FieldLine& line = field_lines()[static_cast<std::size_t>(id)];
-  constexpr double kHalfLength = 52.5, kHalfWidth = 34.0;
   double normal = 0.0, offset = 0.0;
   switch (id) {
     case 0:  // l: faces -x, or +x from behind it
@@ -301,10 +301,10 @@ bool add_line(const Observer& o, int id, See& out) {
   const double sight = normalize_angle(normal - o.body - o.neck);
   if (std::fabs(sight) >= kPi * 0.5) return false;
   double cross = offset * std::tan(sight);
-  double limit = kHalfLength;
+  double limit = field::kPitchHalfLength;
   if (line.vertical) {
     cross = o.pos.y - cross;
-    limit = kHalfWidth;
+    limit = field::kPitchHalfWidth;
   } else {
     cross += o.pos.x;
   }
@@ -384,7 +384,7 @@ void build_see(const Simulator& sim, int slot, Rng& see_rng, See& out) {
     add_player(o, see_rng, other, point_to_duration, out);
   }
   // At most one line strictly inside the pitch, two outside it (corners).
-  const bool inside = std::fabs(o.pos.x) < 52.5 && std::fabs(o.pos.y) < 34.0;
+  const bool inside = std::fabs(o.pos.x) < field::kPitchHalfLength && std::fabs(o.pos.y) < field::kPitchHalfWidth;
   const int max_lines = inside ? 1 : 2;
   int lines = 0;
   for (int i = 0; i < kNumFieldLines && lines < max_lines; ++i)

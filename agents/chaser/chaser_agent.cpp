@@ -10,13 +10,16 @@
 #include "agents/chaser/kick_choice.hpp"
 #include "agents/chaser/look.hpp"
 #include "agents/chaser/team_play.hpp"
+#include "sim/field.hpp"
 
 namespace agents::chaser {
 namespace {
 
 using sim::PlayMode;
 
-constexpr double kOwnGoalX = -52.5;
+using sim::field::kPitchHalfLength;
+
+constexpr double kOwnGoalX = -kPitchHalfLength;
 /// Cycles a released set-play taker stays off the ball at most.
 constexpr int kTakerLockCycles = 60;
 /// Radius our players keep from the ball in the other side's set plays (rcss clears to 9.15).
@@ -133,7 +136,8 @@ void ChaserAgent::remember(const OwnFrame& f) {
   else if (theirs) m.last_touch = sim::opposite(f.side);
 
   if (is_penalty_setup(mode)) {
-    m.penalty_goal_x = f.shootout_goal_x != 0.0 ? f.shootout_goal_x : (f.to_global(f.ball).x < 0.0 ? -52.5 : 52.5);
+    m.penalty_goal_x = f.shootout_goal_x != 0.0 ? f.shootout_goal_x
+                                                : (f.to_global(f.ball).x < 0.0 ? -kPitchHalfLength : kPitchHalfLength);
     if (m.mode_age == 0 && now == Situation::OurPenalty) ++m.penalty_kicks;
   }
   m.last_taker = now == Situation::OurSetPlay ? set_play_taker(f) : 0;
@@ -252,7 +256,7 @@ std::optional<sim::Command> ChaserAgent::approach_ball(const OwnFrame& f) const 
 sim::Vec2 ChaserAgent::penalty_goal(const OwnFrame& f) const {
   double x = memory_.penalty_goal_x;
   if (x == 0.0) x = f.shootout_goal_x;
-  if (x == 0.0) x = f.to_global(f.ball).x < 0.0 ? -52.5 : 52.5;
+  if (x == 0.0) x = f.to_global(f.ball).x < 0.0 ? -kPitchHalfLength : kPitchHalfLength;
   return f.to_own({x, 0.0});
 }
 

@@ -4,12 +4,13 @@
 #include <cmath>
 
 #include "agents/chaser/body_control.hpp"
+#include "sim/field.hpp"
 
 namespace agents::chaser {
 namespace {
 
-constexpr double kPitchHalfLength = 52.5;
-constexpr double kPitchHalfWidth = 34.0;
+using sim::field::kPitchHalfLength;
+using sim::field::kPitchHalfWidth;
 
 // Distance from the nearest enabled opponent to `p`.
 double opponent_clearance(const OwnFrame& f, sim::Vec2 p) {

@@ -5,11 +5,14 @@
 
 #include "agents/chaser/intercept.hpp"
 #include "agents/chaser/situation.hpp"
+#include "sim/field.hpp"
 
 namespace agents::chaser {
 
 bool in_own_penalty_area(sim::Vec2 p, double margin) {
-  return p.x <= -36.0 - margin && p.x >= -52.5 && std::abs(p.y) <= 20.16 - margin;
+  namespace field = sim::field;
+  return p.x <= -field::kPenaltyAreaFrontX - margin && p.x >= -field::kPitchHalfLength &&
+         std::abs(p.y) <= field::kPenaltyAreaHalfWidth - margin;
 }
 
 int stale_cycles(const PlayerView& p) { return p.age / 2; }

@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "sim/field.hpp"
+
 namespace agents::world_model {
 namespace {
 
@@ -25,7 +27,7 @@ RefereeEvent PlayState::hear(std::string_view message) {
     const sim::Side s = side_of(message.substr(16));
     if (s == sim::Side::Neutral) return RefereeEvent::None;
     // The shoot-out ball lies at (-pen_side·42.5, 0): penalty_onfield_l uses the left goal.
-    shootout_goal_x = s == sim::Side::Left ? -52.5 : 52.5;
+    shootout_goal_x = s == sim::Side::Left ? -sim::field::kPitchHalfLength : sim::field::kPitchHalfLength;
     return RefereeEvent::Onfield;
   }
   if (starts_with(message, "goal_") && message.size() > 7 && message[6] == '_') {

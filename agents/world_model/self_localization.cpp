@@ -6,11 +6,14 @@
 
 #include "agents/world_model/field_marks.hpp"
 #include "agents/world_model/seen_quantities.hpp"
+#include "sim/field.hpp"
 
 namespace agents::world_model {
 namespace {
 
 using sim::Vec2;
+using sim::field::kPitchHalfLength;
+using sim::field::kPitchHalfWidth;
 
 // One named landmark of the see: where it is, and how far and in which direction
 // (relative to the head, radians) it was seen, with the inverse variances of both.
@@ -112,10 +115,10 @@ double line_cost(const Sightings& s, Vec2 p, double head, double step) {
     const LineSighting& l = s.lines[static_cast<std::size_t>(i)];
     double normal = 0.0, offset = 0.0;
     switch (static_cast<FieldLine>(l.id)) {
-      case FieldLine::Left: normal = p.x < -kHalfLength ? 0.0 : sim::kPi; offset = -kHalfLength - p.x; break;
-      case FieldLine::Right: normal = p.x > kHalfLength ? sim::kPi : 0.0; offset = kHalfLength - p.x; break;
-      case FieldLine::Top: normal = p.y < -kHalfWidth ? 0.5 * sim::kPi : -0.5 * sim::kPi; offset = -kHalfWidth - p.y; break;
-      case FieldLine::Bottom: normal = p.y > kHalfWidth ? -0.5 * sim::kPi : 0.5 * sim::kPi; offset = kHalfWidth - p.y; break;
+      case FieldLine::Left: normal = p.x < -kPitchHalfLength ? 0.0 : sim::kPi; offset = -kPitchHalfLength - p.x; break;
+      case FieldLine::Right: normal = p.x > kPitchHalfLength ? sim::kPi : 0.0; offset = kPitchHalfLength - p.x; break;
+      case FieldLine::Top: normal = p.y < -kPitchHalfWidth ? 0.5 * sim::kPi : -0.5 * sim::kPi; offset = -kPitchHalfWidth - p.y; break;
+      case FieldLine::Bottom: normal = p.y > kPitchHalfWidth ? -0.5 * sim::kPi : 0.5 * sim::kPi; offset = kPitchHalfWidth - p.y; break;
     }
     const double sigma = sim::normalize_angle(normal - head);
     if (std::fabs(sigma) >= 0.5 * sim::kPi) {

@@ -7,6 +7,7 @@
 #include "agents/world_model/action_model.hpp"
 #include "agents/world_model/field_marks.hpp"
 #include "agents/world_model/seen_quantities.hpp"
+#include "sim/field.hpp"
 
 namespace agents::world_model {
 namespace {
@@ -17,8 +18,12 @@ using sim::Vec2;
 // Smallest variance a see fix is trusted to: its quantization errors repeat from see to see
 // while the player stands still, so averaging them must not pretend to beat them.
 constexpr double kMinFixVariance = 0.05 * 0.05;
-constexpr double kGoalAreaLength = 5.5, kGoalAreaHalfWidth = 9.16;
-constexpr double kPenaltyAreaLength = 16.5, kPenaltyAreaHalfWidth = 20.16;
+using sim::field::kGoalAreaHalfWidth;
+using sim::field::kGoalAreaLength;
+using sim::field::kPenaltyAreaHalfWidth;
+using sim::field::kPenaltyAreaLength;
+using sim::field::kPitchHalfLength;
+using sim::field::kPitchHalfWidth;
 
 bool is_body_command(sim::CommandType t) {
   switch (t) {
@@ -33,7 +38,7 @@ bool is_body_command(sim::CommandType t) {
 bool is_shootout(PlayMode m) { return m >= PlayMode::PenaltySetup_Left && m <= PlayMode::PenaltyScore_Right; }
 
 Vec2 truncate_to_pitch(Vec2 p) {
-  return {std::clamp(p.x, -kHalfLength, kHalfLength), std::clamp(p.y, -kHalfWidth, kHalfWidth)};
+  return {std::clamp(p.x, -kPitchHalfLength, kPitchHalfLength), std::clamp(p.y, -kPitchHalfWidth, kPitchHalfWidth)};
 }
 
 }  // namespace
@@ -291,13 +296,13 @@ void WorldModel::place_ball_for(const AgentInput& in, PlayMode mode) {
       ball_.place({0.0, 0.0});
       return;
     case PlayMode::GoalKick_Left: case PlayMode::GoalKick_Right: {
-      const double x = kHalfLength - kGoalAreaLength;
+      const double x = kPitchHalfLength - kGoalAreaLength;
       ball_.place({mode == PlayMode::GoalKick_Left ? -x : x, ysign * kGoalAreaHalfWidth});
       return;
     }
     case PlayMode::CornerKick_Left: case PlayMode::CornerKick_Right: {
-      const double x = kHalfLength - sp.ckick_margin;
-      ball_.place({mode == PlayMode::CornerKick_Left ? x : -x, ysign * (kHalfWidth - sp.ckick_margin)});
+      const double x = kPitchHalfLength - sp.ckick_margin;
+      ball_.place({mode == PlayMode::CornerKick_Left ? x : -x, ysign * (kPitchHalfWidth - sp.ckick_margin)});
       return;
     }
     case PlayMode::KickIn_Left: case PlayMode::KickIn_Right:
@@ -306,15 +311,15 @@ void WorldModel::place_ball_for(const AgentInput& in, PlayMode mode) {
       return;
     case PlayMode::Drop_Ball: {
       Vec2 p = truncate_to_pitch(b);
-      if (std::fabs(p.x) >= kHalfLength - kPenaltyAreaLength && std::fabs(p.y) <= kPenaltyAreaHalfWidth)
-        p = {(p.x > 0.0 ? 1.0 : -1.0) * (kHalfLength - kPenaltyAreaLength), (p.y > 0.0 ? 1.0 : -1.0) * kPenaltyAreaHalfWidth};
+      if (std::fabs(p.x) >= kPitchHalfLength - kPenaltyAreaLength && std::fabs(p.y) <= kPenaltyAreaHalfWidth)
+        p = {(p.x > 0.0 ? 1.0 : -1.0) * (kPitchHalfLength - kPenaltyAreaLength), (p.y > 0.0 ? 1.0 : -1.0) * kPenaltyAreaHalfWidth};
       if (ball_.known) ball_.place(p);
       ball_.pos_error = 1.0;
       return;
     }
     case PlayMode::PenaltySetup_Left: case PlayMode::PenaltySetup_Right:
       if (play_.shootout_goal_x != 0.0)
-        ball_.place({(play_.shootout_goal_x > 0.0 ? 1.0 : -1.0) * (kHalfLength - sp.pen_dist_x), 0.0});
+        ball_.place({(play_.shootout_goal_x > 0.0 ? 1.0 : -1.0) * (kPitchHalfLength - sp.pen_dist_x), 0.0});
       return;
     case PlayMode::PlayOn: case PlayMode::TimeOver:
     case PlayMode::PenaltyReady_Left: case PlayMode::PenaltyReady_Right:

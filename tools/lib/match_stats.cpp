@@ -4,13 +4,13 @@
 #include <cstddef>
 #include <limits>
 
+#include "sim/field.hpp"
+
 namespace pitch {
 namespace {
 
 using sim::PlayMode;
 using sim::Side;
-
-constexpr double kHalfPitchLength = 52.5;  // rcss PITCH_LENGTH / 2
 
 std::size_t idx(Side s) { return static_cast<std::size_t>(sim::side_index(s)); }
 
@@ -51,7 +51,7 @@ bool heads_into_goal(sim::Vec2 pos, sim::Vec2 vel, double decay, Side attacker, 
 }
 
 MatchStatsCollector::MatchStatsCollector(const sim::ServerParams& sp)
-    : half_length_(kHalfPitchLength), goal_half_width_(sp.goal_width * 0.5), ball_decay_(sp.ball_decay) {}
+    : half_length_(sim::field::kPitchHalfLength), goal_half_width_(sp.goal_width * 0.5), ball_decay_(sp.ball_decay) {}
 
 void MatchStatsCollector::observe(const sim::World& world) {
   // Goals first: a goal scored in the same step as the kick that made it is one shot (the
