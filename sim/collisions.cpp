@@ -41,7 +41,7 @@ void Simulator::collisions() {
   int n = 0;
   double max_size = 0.0;
   for (int slot = 0; slot < kNumPlayers; ++slot) {
-    const Player& p = world_.players[static_cast<std::size_t>(slot)];
+    const Player& p = world_.at(slot);
     if (!p.enabled) continue;
     slots[static_cast<std::size_t>(n)] = slot;
     sizes[static_cast<std::size_t>(n)] = type_of(p).player_size;
@@ -66,7 +66,7 @@ void Simulator::collisions() {
       for (int k = 0; k < n; ++k) {
         const int slot = slots[static_cast<std::size_t>(k)];
         if (slot == world_.ball_holder) continue;
-        Player& p = world_.players[static_cast<std::size_t>(slot)];
+        Player& p = world_.at(slot);
         const double size = sizes[static_cast<std::size_t>(k)];
         const double reach = sp.ball_size + size;
         if ((ball.pos - p.pos).r2() >= reach * reach) continue;
@@ -95,10 +95,10 @@ void Simulator::collisions() {
     // Player–player, pairs i < j in slot order.
     const double max_reach = 2.0 * max_size;
     for (int i = 0; i < n; ++i) {
-      Player& a = world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(i)])];
+      Player& a = world_.at(slots[static_cast<std::size_t>(i)]);
       const double sa = sizes[static_cast<std::size_t>(i)];
       for (int j = i + 1; j < n; ++j) {
-        Player& b = world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(j)])];
+        Player& b = world_.at(slots[static_cast<std::size_t>(j)]);
         const double dx = a.pos.x - b.pos.x;
         if (dx >= max_reach || dx <= -max_reach) continue;  // cheap reject before the exact test
         const double sb = sizes[static_cast<std::size_t>(j)];
@@ -122,14 +122,14 @@ void Simulator::collisions() {
     if (ball_count > 0) ball.pos = ball_accum / static_cast<double>(ball_count);
     for (int k = 0; k < n; ++k)
       if (counts[static_cast<std::size_t>(k)] > 0)
-        world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(k)])].pos =
+        world_.at(slots[static_cast<std::size_t>(k)]).pos =
             accum[static_cast<std::size_t>(k)] / static_cast<double>(counts[static_cast<std::size_t>(k)]);
   }
 
   if (ball_collided) ball.vel *= -0.1;
   for (int k = 0; k < n; ++k)
     if (collided[static_cast<std::size_t>(k)])
-      world_.players[static_cast<std::size_t>(slots[static_cast<std::size_t>(k)])].vel *= -0.1;
+      world_.at(slots[static_cast<std::size_t>(k)]).vel *= -0.1;
 }
 
 }  // namespace sim

@@ -17,7 +17,7 @@ bool fullstate_on(const ServerParams& sp, Side side) {
 void fill_fullstate(const Simulator& sim, int slot, FullState& f) {
   const World& w = sim.world();
   const ServerParams& sp = sim.sp();
-  const Player& self = w.players[static_cast<std::size_t>(slot)];
+  const Player& self = w.at(slot);
   f.time = w.time;
   if (w.ball_holder >= 0 && w.mode == PlayMode::FreeKick_Left) f.mode = "goalie_catch_ball_l";
   else if (w.ball_holder >= 0 && w.mode == PlayMode::FreeKick_Right) f.mode = "goalie_catch_ball_r";

@@ -57,7 +57,7 @@ void make_hears(Simulator& sim, int slot, const std::array<Vec2, kNumPlayers>& s
   if (said.empty()) return;
   World& w = sim.world();
   const ServerParams& sp = sim.sp();
-  Player& me = w.players[static_cast<std::size_t>(slot)];
+  Player& me = w.at(slot);
   if (!me.enabled) return;
 
   // Own messages, in the order said; never limited by range or capacity.
@@ -75,7 +75,7 @@ void make_hears(Simulator& sim, int slot, const std::array<Vec2, kNumPlayers>& s
   for (int i = 0; i < static_cast<int>(said.size()); ++i) {
     const int from = said[static_cast<std::size_t>(i)].slot;
     if (from == slot) continue;
-    const Player& speaker = w.players[static_cast<std::size_t>(from)];
+    const Player& speaker = w.at(from);
     const std::size_t side = static_cast<std::size_t>(side_index(speaker.side));
     if (!ear.complete[side] && !ear.partial[side]) continue;
     const Vec2 d = say_pos[static_cast<std::size_t>(from)] - my_say_pos;
@@ -119,7 +119,7 @@ void make_hears(Simulator& sim, int slot, const std::array<Vec2, kNumPlayers>& s
     const Simulator::Said& s = said[static_cast<std::size_t>(pending.at(pick))];
     pending.erase(pick);
 
-    const Player& speaker = w.players[static_cast<std::size_t>(s.slot)];
+    const Player& speaker = w.at(s.slot);
     const bool teammate = speaker.side == me.side;
     const std::size_t side = static_cast<std::size_t>(side_index(speaker.side));
     int& capacity = teammate ? me.hear_capacity_our : me.hear_capacity_opp;

@@ -25,7 +25,7 @@ Vec2 Simulator::wind(double weight, Vec2 vel) {
 
 void Simulator::integrate(bool is_ball, int slot) {
   const ServerParams& sp = params_.server;
-  Player* player = is_ball ? nullptr : &world_.players[static_cast<std::size_t>(slot)];
+  Player* player = is_ball ? nullptr : &world_.at(slot);
   Vec2& pos = is_ball ? world_.ball.pos : player->pos;
   Vec2& vel = is_ball ? world_.ball.vel : player->vel;
   Vec2& accel = is_ball ? world_.ball.accel : player->accel;
@@ -70,12 +70,12 @@ void Simulator::move_objects() {
   movable_.clear();
   movable_.push_back(-1);
   for (int slot = 0; slot < kNumPlayers; ++slot)
-    if (world_.players[static_cast<std::size_t>(slot)].enabled) movable_.push_back(slot);
+    if (world_.at(slot).enabled) movable_.push_back(slot);
   if (options_.shuffle_objects) rng_.shuffle(movable_.begin(), movable_.end());
   for (int id : movable_) integrate(id < 0, id);
   collisions();
   if (world_.ball_holder >= 0) {
-    const Player& g = world_.players[static_cast<std::size_t>(world_.ball_holder)];
+    const Player& g = world_.at(world_.ball_holder);
     world_.ball.pos = g.pos + Vec2::polar(type_of(g).player_size + params_.server.ball_size, g.body);
   }
 }

@@ -570,7 +570,7 @@ World world_from_frame(const RcgFrame& frame, const Params& params) {
   w.ball.vel = {frame.ball_vx, frame.ball_vy};
   for (int i = 0; i < kNumPlayers; ++i) {
     const RcgPlayer& r = frame.players[static_cast<std::size_t>(i)];
-    Player& p = w.players[static_cast<std::size_t>(i)];
+    Player& p = w.at(i);
     p.side = i < kTeamSize ? Side::Left : Side::Right;
     p.unum = i % kTeamSize + 1;
     p.enabled = r.state != 0;

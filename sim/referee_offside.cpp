@@ -96,7 +96,7 @@ void OffsideRef::set_offside_mark(int slot, double accel) {
   const double ball_x = sgn * w.ball.pos.x;
   const double line = second > ball_x ? second : ball_x;
   for (int s = 0; s < kNumPlayers; ++s) {
-    const Player& p = w.players[static_cast<std::size_t>(s)];
+    const Player& p = w.at(s);
     if (!p.enabled || p.side != kicker.side || p.unum == kicker.unum) continue;
     if (sgn * p.pos.x > line) candidates_.push_back({s, {sgn * line, p.pos.y}});
   }

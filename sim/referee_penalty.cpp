@@ -283,7 +283,7 @@ bool PenaltyRef::penalty_check_players(Side side) {
   int outside_player = -1;
   int goalie = -1;
   for (int slot = 0; slot < kNumPlayers; ++slot) {
-    const Player& p = w.players[static_cast<std::size_t>(slot)];
+    const Player& p = w.at(slot);
     if (!p.enabled || p.side != side) continue;
     if (p.goalie) {
       goalie = slot;
@@ -295,7 +295,7 @@ bool PenaltyRef::penalty_check_players(Side side) {
     }
   }
   if (goalie < 0) return false;
-  const Vec2 g = w.players[static_cast<std::size_t>(goalie)].pos;
+  const Vec2 g = w.at(goalie).pos;
   bool ok = true;
   if (side == cur_pen_taker_) {
     if (outside_count == 0) {
@@ -337,7 +337,7 @@ void PenaltyRef::place_taker_team_players() {
   const Vec2 wait_bottom(gx, 25.0);
   const Vec2 wait_top(gx, -25.0);
   for (int slot = 0; slot < kNumPlayers; ++slot) {
-    Player& p = w.players[static_cast<std::size_t>(slot)];
+    Player& p = w.at(slot);
     if (!p.enabled || p.side != cur_pen_taker_) continue;
     if (slot == taker) {
       if (!taken && (p.pos - w.ball.pos).r() > 2.0) p.pos = Circle{w.ball.pos, 2.0}.nearest_edge(p.pos);
@@ -380,7 +380,7 @@ int PenaltyRef::candidate_taker() {
   int goalie = -1;
   double min_dist2 = std::numeric_limits<double>::max();
   for (int slot = 0; slot < kNumPlayers; ++slot) {
-    const Player& p = w.players[static_cast<std::size_t>(slot)];
+    const Player& p = w.at(slot);
     if (!p.enabled || p.side != cur_pen_taker_) continue;
     if (taken.count(p.unum) > 0) continue;  // has already kicked
     if (p.goalie) {

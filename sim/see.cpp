@@ -369,7 +369,7 @@ double quantized_see_distance(double dist, double focus_dist, double qstep) {
 
 void build_see(const Simulator& sim, int slot, Rng& see_rng, See& out) {
   const World& w = sim.world();
-  const Player& self = w.players[static_cast<std::size_t>(slot)];
+  const Player& self = w.at(slot);
   const Observer o = make_observer(sim, self);
   out.time = w.time;
   out.objects.clear();
@@ -379,7 +379,7 @@ void build_see(const Simulator& sim, int slot, Rng& see_rng, See& out) {
   add_ball(o, see_rng, w.ball, out);
   const int point_to_duration = sim.sp().point_to_duration;
   for (int i = 0; i < kNumPlayers; ++i) {
-    const Player& other = w.players[static_cast<std::size_t>(i)];
+    const Player& other = w.at(i);
     if (i == slot || !other.enabled) continue;
     add_player(o, see_rng, other, point_to_duration, out);
   }
@@ -392,7 +392,7 @@ void build_see(const Simulator& sim, int slot, Rng& see_rng, See& out) {
 }
 
 bool make_see_into(Simulator& sim, int slot, Rng& see_rng, See& out) {
-  Player& p = sim.world().players[static_cast<std::size_t>(slot)];
+  Player& p = sim.world().at(slot);
   if (!p.enabled) return false;
   const int tries = p.synch_see ? 1 : classic_see_tries(classic_see_phase(sim.world())).after_step;
   bool due = false;
@@ -402,7 +402,7 @@ bool make_see_into(Simulator& sim, int slot, Rng& see_rng, See& out) {
 }
 
 bool make_classic_see_after_commands(Simulator& sim, int slot, Rng& see_rng, See& out) {
-  Player& p = sim.world().players[static_cast<std::size_t>(slot)];
+  Player& p = sim.world().at(slot);
   if (!p.enabled || p.synch_see) return false;
   const int tries = classic_see_tries(classic_see_phase(sim.world())).after_commands;
   bool due = false;

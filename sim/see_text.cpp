@@ -308,7 +308,7 @@ SeenObject parse_object(Reader& r, const SeeTextStyle& style) {
 }  // namespace
 
 SeeTextStyle see_text_style(const Simulator& sim, int slot) {
-  const Player& self = sim.world().players[static_cast<std::size_t>(slot)];
+  const Player& self = sim.world().at(slot);
   SeeTextStyle style;
   style.version = self.version;
   const std::string* fixed[2] = {&sim.sp().fixed_teamname_l, &sim.sp().fixed_teamname_r};

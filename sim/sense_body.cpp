@@ -9,7 +9,7 @@
 namespace sim {
 
 SenseBody make_sense_body(const Simulator& sim, int slot) {
-  const Player& p = sim.world().players[static_cast<std::size_t>(slot)];
+  const Player& p = sim.world().at(slot);
   const ServerParams& sp = sim.sp();
   SenseBody s;
   s.time = sim.world().time;

@@ -56,7 +56,7 @@ void Simulator::do_say(Player& p, const Command& c) {
     if (!allowed_say_char(ch)) return;
   if (said_.empty())
     for (int slot = 0; slot < kNumPlayers; ++slot)
-      say_positions_[static_cast<std::size_t>(slot)] = world_.players[static_cast<std::size_t>(slot)].pos;
+      say_positions_[static_cast<std::size_t>(slot)] = world_.at(slot).pos;
   said_.push_back({slot_of(p.side, p.unum), c.message});
   ++p.count.say;
 }

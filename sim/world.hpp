@@ -1,6 +1,7 @@
 // The world state of one match: ball, 22 players, play mode, score and time (spec §2, §3).
 #pragma once
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -130,6 +131,10 @@ struct World {
 
   Player& player(Side side, int unum) { return players[slot_of(side, unum)]; }
   const Player& player(Side side, int unum) const { return players[slot_of(side, unum)]; }
+  /// The player in slot 0..21 (slot_of: 0..10 left unums 1..11, 11..21 right); unchecked,
+  /// like players[].
+  Player& at(int slot) { return players[static_cast<std::size_t>(slot)]; }
+  const Player& at(int slot) const { return players[static_cast<std::size_t>(slot)]; }
 };
 
 }  // namespace sim

@@ -33,7 +33,7 @@ class HearTest : public testing::PhysicsTest {
   /// The hear messages of `listener` for the says of the cycle just stepped, as text.
   std::vector<std::string> heard(int listener, const Ear& ear = {}) {
     std::array<Vec2, kNumPlayers> pos{};
-    for (int s = 0; s < kNumPlayers; ++s) pos[static_cast<std::size_t>(s)] = world().players[static_cast<std::size_t>(s)].pos;
+    for (int s = 0; s < kNumPlayers; ++s) pos[static_cast<std::size_t>(s)] = world().at(s).pos;
     std::vector<Hear> out;
     make_hears(sim(), listener, pos, ear, rng_, out);
     std::vector<std::string> text;

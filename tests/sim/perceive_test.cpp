@@ -49,7 +49,7 @@ TEST(Perception, EveryEnabledPlayerEveryCycle) {
   perception.sense(*s);
   for (int slot = 0; slot < kNumPlayers; ++slot) {
     const Percept& p = perception.percept(slot);
-    if (!s->world().players[static_cast<std::size_t>(slot)].enabled) {
+    if (!s->world().at(slot).enabled) {
       EXPECT_TRUE(p.referee.empty() && p.hears.empty() && !p.see && !p.fullstate) << slot;
       EXPECT_EQ(p.sense_body.time, 0) << slot;
       continue;

@@ -30,7 +30,7 @@ class PhysicsTest : public ::testing::Test {
   }
   Simulator& sim() { return *sim_; }
   World& world() { return sim_->world(); }
-  Player& player(int slot = 0) { return sim_->world().players[static_cast<std::size_t>(slot)]; }
+  Player& player(int slot = 0) { return sim_->world().at(slot); }
   Ball& ball() { return sim_->world().ball; }
   void place(int slot, Vec2 pos, double body_deg, Vec2 vel = {0.0, 0.0}) {
     sim_->trainer_move_player(slot, pos, body_deg, vel);

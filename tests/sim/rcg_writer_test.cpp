@@ -85,7 +85,7 @@ World sample_world(int time, PlayMode mode) {
   w.ball.pos = {0.1 * time, -0.05 * time};
   w.ball.vel = {0.3, -0.2};
   for (int i = 0; i < kNumPlayers; ++i) {
-    Player& p = w.players[static_cast<std::size_t>(i)];
+    Player& p = w.at(i);
     p.side = i < kTeamSize ? Side::Left : Side::Right;
     p.unum = i % kTeamSize + 1;
     p.enabled = true;
@@ -535,7 +535,7 @@ TEST(RcgWriter, RoundTripOfAWorldSequence) {
     EXPECT_NEAR(f.ball_x, w.ball.pos.x, 5e-5);
     EXPECT_NEAR(f.ball_y, w.ball.pos.y, 5e-5);
     for (int s = 0; s < kNumPlayers; ++s) {
-      const Player& p = w.players[static_cast<std::size_t>(s)];
+      const Player& p = w.at(s);
       const RcgPlayer& r = f.players[static_cast<std::size_t>(s)];
       EXPECT_EQ(r.side, p.side);
       EXPECT_EQ(r.unum, p.unum);

@@ -43,7 +43,7 @@ class RefereeFixture : public ::testing::Test {
   sim::World& w() { return sim->world(); }
   sim::Referee& ref() { return *sim->referee(); }
   sim::referee::Core& core() { return sim->referee()->core(); }
-  sim::Player& pl(int slot) { return w().players[static_cast<std::size_t>(slot)]; }
+  sim::Player& pl(int slot) { return w().at(slot); }
 
   /// Connects a player and puts it at (x, y) facing `body_deg`; returns its slot.
   int add(Side side, int unum, double x, double y, bool goalie = false, double body_deg = 0.0) {

@@ -50,7 +50,7 @@ MatchSummary play_match(std::uint64_t seed, int max_steps) {
     sim::World& w = s.world();
     if (w.mode == PlayMode::BeforeKickOff) s.kick_off();
     for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
-      const sim::Player& p = w.players[static_cast<std::size_t>(slot)];
+      const sim::Player& p = w.at(slot);
       if (!p.enabled) continue;
       const sim::Vec2 to_ball = w.ball.pos - p.pos;
       const double ball_dir = sim::rad2deg(sim::normalize_angle(to_ball.th() - p.body));

@@ -23,7 +23,7 @@ constexpr int R(int unum) { return 10 + unum; }       // right slot
 sim::World base_world() {
   sim::World w;
   for (int s = 0; s < sim::kNumPlayers; ++s) {
-    sim::Player& p = w.players[static_cast<std::size_t>(s)];
+    sim::Player& p = w.at(s);
     p.side = s < 11 ? Side::Left : Side::Right;
     p.unum = s < 11 ? s + 1 : s - 10;
     p.enabled = true;
@@ -46,14 +46,14 @@ struct Feed {
   }
   void step() { c.observe(w); clear_bits(); }
   void kick(int slot, Vec2 ball_pos, Vec2 ball_vel) {
-    ++w.players[static_cast<std::size_t>(slot)].count.kick;
-    w.players[static_cast<std::size_t>(slot)].state |= sim::KICK;
+    ++w.at(slot).count.kick;
+    w.at(slot).state |= sim::KICK;
     w.ball.pos = ball_pos;
     w.ball.vel = ball_vel;
     step();
   }
   void collide(int slot) {
-    w.players[static_cast<std::size_t>(slot)].state |= sim::BALL_COLLIDE;
+    w.at(slot).state |= sim::BALL_COLLIDE;
     step();
   }
   void mode(PlayMode m) {
@@ -114,7 +114,7 @@ TEST(MatchStats, ShotsAndGoals) {
   EXPECT_EQ(f.left().shots, 4);
   // The right team's shot at x = -52.5, scored in the same step as the kick: one shot.
   f.mode(PlayMode::PlayOn);
-  f.w.players[static_cast<std::size_t>(R(9))].count.kick++;
+  f.w.at(R(9)).count.kick++;
   f.w.ball.pos = {-52.6, 0.0};
   f.w.score[1] = 1;
   f.mode(PlayMode::AfterGoal_Right);
@@ -153,7 +153,7 @@ TEST(MatchStats, PassesCompleted) {
   EXPECT_EQ(f.left().passes, 2);
   // A pass to an offside team mate is called offside, not completed.
   f.kick(L(8), {0.0, 0.0}, {1.0, 0.0});
-  f.w.players[static_cast<std::size_t>(L(9))].state |= sim::BALL_COLLIDE;
+  f.w.at(L(9)).state |= sim::BALL_COLLIDE;
   f.mode(PlayMode::OffSide_Left);
   EXPECT_EQ(f.left().passes, 2);
   EXPECT_EQ(f.left().offsides, 1);
@@ -165,7 +165,7 @@ TEST(MatchStats, PassesCompleted) {
   EXPECT_EQ(f.left().passes, 3);
   // Both teams touch in one step: contested, nothing completed.
   f.kick(L(6), {0.0, 30.0}, {1.0, 0.0});
-  f.w.players[static_cast<std::size_t>(L(7))].state |= sim::BALL_COLLIDE;
+  f.w.at(L(7)).state |= sim::BALL_COLLIDE;
   f.collide(R(7));
   EXPECT_EQ(f.left().passes, 3);
   EXPECT_EQ(f.right().passes, 1);
@@ -176,13 +176,13 @@ TEST(MatchStats, TacklesAndCatchesAreTouches) {
   f.step();
   f.kick(L(5), {0.0, 0.0}, {1.0, 0.0});
   // A successful tackle by a team mate completes the pass.
-  auto& t = f.w.players[static_cast<std::size_t>(L(6))];
+  auto& t = f.w.at(L(6));
   ++t.count.tackle;
   t.state |= sim::TACKLE;
   f.step();
   EXPECT_EQ(f.left().passes, 1);
   // A failed tackle (TACKLE_FAULT) touches nothing: the tackler's pass stays pending.
-  auto& failed = f.w.players[static_cast<std::size_t>(R(6))];
+  auto& failed = f.w.at(R(6));
   ++failed.count.tackle;
   failed.state |= sim::TACKLE | sim::TACKLE_FAULT;
   f.step();
@@ -191,7 +191,7 @@ TEST(MatchStats, TacklesAndCatchesAreTouches) {
   EXPECT_EQ(f.right().passes, 0);
   // The goalie's catch attempt that reaches the ball (counter rises) is a touch.
   f.kick(L(9), {0.0, 0.0}, {-1.0, 0.0});
-  ++f.w.players[static_cast<std::size_t>(L(1))].count.catch_;
+  ++f.w.at(L(1)).count.catch_;
   f.step();
   EXPECT_EQ(f.left().passes, 3);
 }
@@ -255,14 +255,14 @@ TEST(MatchStats, ModeEntriesAndCards) {
   EXPECT_EQ(f.left().free_kicks, 2);
   EXPECT_EQ(f.right().free_kicks, 1);
 
-  auto& p = f.w.players[static_cast<std::size_t>(L(4))];
+  auto& p = f.w.at(L(4));
   p.yellow_cards = 1;
   f.step();
   f.step();
   EXPECT_EQ(f.left().yellow_cards, 1);
   p.red_card = true;                         // the second yellow
   f.step();
-  f.w.players[static_cast<std::size_t>(R(2))].red_card = true;
+  f.w.at(R(2)).red_card = true;
   f.step();
   f.step();
   EXPECT_EQ(f.left().yellow_cards, 1);
@@ -295,7 +295,7 @@ TEST(MatchStats, ARealKickTowardsTheGoalIsAShot) {
   s.step();
   c(s);
   EXPECT_EQ(c.stats().team[0].shots, 1);
-  EXPECT_EQ(s.world().players[static_cast<std::size_t>(sim::slot_of(Side::Left, 9))].count.kick, 2);
+  EXPECT_EQ(s.world().at(sim::slot_of(Side::Left, 9)).count.kick, 2);
 }
 
 TEST(MatchStats, AWholeShortMatchIsConsistent) {

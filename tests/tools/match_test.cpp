@@ -203,8 +203,8 @@ TEST(AgentInput, PerceptsOnlyAndNoFullstateUnlessTheServerSendsIt) {
     // Its own team's types (change_player_type), not the other team's.
     const int first_mate = slot < sim::kTeamSize ? 0 : sim::kTeamSize;
     for (int u = 0; u < sim::kTeamSize; ++u)
-      EXPECT_EQ(in.team_types[static_cast<std::size_t>(u)], sim->world().players[static_cast<std::size_t>(first_mate + u)].type);
-    EXPECT_EQ(in.own_type(), sim->world().players[static_cast<std::size_t>(slot)].type);
+      EXPECT_EQ(in.team_types[static_cast<std::size_t>(u)], sim->world().at(first_mate + u).type);
+    EXPECT_EQ(in.own_type(), sim->world().at(slot).type);
   }
   EXPECT_EQ(pitch::make_agent_input(*sim, &perception, 7).own_type(), 7);
 }

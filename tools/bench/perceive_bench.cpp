@@ -78,12 +78,12 @@ void BM_Hear22(benchmark::State& state) {
   s->step();
   std::array<sim::Vec2, sim::kNumPlayers> pos{};
   for (int slot = 0; slot < sim::kNumPlayers; ++slot)
-    pos[static_cast<std::size_t>(slot)] = s->world().players[static_cast<std::size_t>(slot)].pos;
+    pos[static_cast<std::size_t>(slot)] = s->world().at(slot).pos;
   sim::Rng rng(1, sim::StreamId::SeeNoiseBase, 0);
   std::vector<sim::Hear> out;
   for (auto _ : state) {
     for (int slot = 0; slot < sim::kNumPlayers; ++slot) {
-      sim::Player& p = s->world().players[static_cast<std::size_t>(slot)];
+      sim::Player& p = s->world().at(slot);
       p.hear_capacity_our = p.hear_capacity_opp = 1;
       out.clear();
       sim::make_hears(*s, slot, pos, sim::Ear{}, rng, out);

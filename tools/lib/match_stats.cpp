@@ -97,7 +97,7 @@ void MatchStatsCollector::count_mode_entry(const sim::World& world) {
              mode_of_family(m, PlayMode::IndFreeKick_Left, side)) {
     // The goalie's free kick after a catch starts with the ball in the goalie's hands.
     const bool after_catch = world.ball_holder >= 0 &&
-                             world.players[static_cast<std::size_t>(world.ball_holder)].side == side;
+                             world.at(world.ball_holder).side == side;
     if (!after_catch) ++stats_.team[idx(side)].free_kicks;
   }
 }
@@ -143,7 +143,7 @@ void MatchStatsCollector::count_touches(const sim::World& world, bool ball_went_
 
   // Pass resolution: the first touch by another player after a kick.
   if (pending_kicker_ >= 0 && other_than_pending) {
-    const std::size_t t = idx(world.players[static_cast<std::size_t>(pending_kicker_)].side);
+    const std::size_t t = idx(world.at(pending_kicker_).side);
     if (touched[t] && !touched[1 - t]) ++stats_.team[t].passes;
     pending_kicker_ = -1;
   }
