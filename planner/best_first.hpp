@@ -18,10 +18,10 @@
 //             that many completion steps from the root is a leaf and keeps H)
 //
 // V(j, s') of a child: R for a primitive; a nested best-first search for a behaviour
-// task (memoised within the decision); and for a *skill* task (every child primitive:
-// Taxi's Nav(t), soccer's KickTo/NavTo) the MAXQ-OP recursion with its persistent cache,
-// since a skill's tree is an expectimax over primitive outcomes that best-first node
-// limits would cut far too short. The decision is the first primitive action of the
+// task (memoised within the decision); and for a *skill* task (every child primitive,
+// e.g. Taxi's Nav(t)) the MAXQ-OP recursion with its persistent cache, since a skill's
+// tree is an expectimax over primitive outcomes that best-first node limits would cut
+// far too short. The decision is the first primitive action of the
 // best chain at the root.
 //
 // On Taxi: Root and Get/Put are searched best-first (MaxSearchStep defaults to the

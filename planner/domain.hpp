@@ -1,8 +1,9 @@
 // The contract between a planning domain and the planners. A domain is a plain class
 // that satisfies the concepts below; planners are templates over it, so the hot calls
 // inline (MAXQ-OP makes ~10^5 of them in a cold Taxi decision). Nothing here knows a
-// domain: Taxi, the tiny test domain and the soccer hierarchy all meet the planners
-// only through these names. Planning budgets are counts (nodes, samples), never time.
+// domain: Taxi and Corridor (planner/domains) and the hand-written test domains
+// (tests/planner) meet the planners only through these names. Planning budgets are
+// counts (nodes, samples), never time.
 //
 //   FlatDomain          states, primitive actions, rewards, successors (UCT, LRTDP, VI)
 //   EnumerableDomain    + the full state set (value iteration, exhaustive tests)
@@ -23,8 +24,8 @@ namespace planner {
 using Action = int;
 
 /// One task instance of the hierarchy: a task kind plus an integer argument whose
-/// meaning the domain defines (the landmark of Navigate(t), the index of a candidate
-/// target of KickTo(p) among the candidates the domain generates from the state).
+/// meaning the domain defines (the landmark of Taxi's Nav(t), the target cell of
+/// Corridor's Go(t)).
 /// Primitive actions are tasks too (the domain says which kinds are primitive).
 struct TaskRef {
   int kind = 0;

@@ -1,7 +1,7 @@
 // What every planner offers its caller, whatever its search: MAXQ-OP, best-first,
-// UCT, LRTDP, the value-iteration policy. A caller (an agent, the Taxi table, the
-// tests that run every planner on every domain) needs only these members, so a
-// planner can be swapped without touching it.
+// UCT, LRTDP, the value-iteration policy. A caller (the Taxi table, the tests that
+// run every planner on every domain) needs only these members, so a planner can be
+// swapped without touching it.
 #pragma once
 #include <concepts>
 #include <cstdint>

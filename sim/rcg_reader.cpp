@@ -118,7 +118,6 @@ class Cursor {
   }
   const char* pos() const { return p_; }
   const char* end() const { return end_; }
-  void set_pos(const char* p) { p_ = p; }
   int line() const { return line_; }
 
  private:

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -125,7 +126,10 @@ TEST_F(BatchBinary, MalformedResultsExitTwoNamingFileLineAndKey) {
 }
 
 TEST_F(BatchBinary, InterruptThenResumeEqualsOneRun) {
-  const std::string args = std::string(" --matches 6 --jobs 1 --seed 9") + kShort;
+  // Enough matches that the signal, sent as soon as the first row is on disk, always lands
+  // mid-run: the ~14 matches still to play take far longer than the 2 ms polling step.
+  constexpr int kMatches = 16;
+  const std::string args = " --matches " + std::to_string(kMatches) + " --jobs 1 --seed 9" + kShort;
   ASSERT_EQ(run_pitch("batch --out " + path("full.jsonl") + args, path("o.txt"), path("e.txt")), 0);
 
   // Start a run, send SIGINT once its first row is on disk.
@@ -138,21 +142,21 @@ TEST_F(BatchBinary, InterruptThenResumeEqualsOneRun) {
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  bool first_row = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(out) && count_lines(text_of(out)) >= 2) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  while (!first_row && std::chrono::steady_clock::now() < deadline) {
+    first_row = fs::exists(out) && count_lines(text_of(out)) >= 2;
+    if (!first_row) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
+  ASSERT_TRUE(first_row) << "no row written within 60 s: " << text_of(path("ce.txt"));
   ASSERT_TRUE(WIFEXITED(status));
-  const int rows_after_stop = count_lines(text_of(out)) - 1;
-  // Stopped (130) unless the run had already finished when the signal came.
-  if (rows_after_stop < 6) {
-    EXPECT_EQ(WEXITSTATUS(status), 130) << text_of(path("ce.txt"));
-    EXPECT_NE(text_of(path("ce.txt")).find("--resume"), std::string::npos) << text_of(path("ce.txt"));
-  }
+  // Stopped mid-run: exit 130, the resume hint, and some matches left to play.
+  EXPECT_EQ(WEXITSTATUS(status), 130) << text_of(path("ce.txt"));
+  EXPECT_NE(text_of(path("ce.txt")).find("--resume"), std::string::npos) << text_of(path("ce.txt"));
+  EXPECT_LT(count_lines(text_of(out)) - 1, kMatches);
   // Every line on disk is complete.
   EXPECT_NO_THROW(pitch::read_results(out, false));
 
