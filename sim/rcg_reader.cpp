@@ -118,7 +118,6 @@ class Cursor {
   }
   const char* pos() const { return p_; }
   const char* end() const { return end_; }
-  void set_pos(const char* p) { p_ = p; }
   int line() const { return line_; }
 
  private:
@@ -570,7 +569,7 @@ World world_from_frame(const RcgFrame& frame, const Params& params) {
   w.ball.vel = {frame.ball_vx, frame.ball_vy};
   for (int i = 0; i < kNumPlayers; ++i) {
     const RcgPlayer& r = frame.players[static_cast<std::size_t>(i)];
-    Player& p = w.players[static_cast<std::size_t>(i)];
+    Player& p = w.at(i);
     p.side = i < kTeamSize ? Side::Left : Side::Right;
     p.unum = i % kTeamSize + 1;
     p.enabled = r.state != 0;

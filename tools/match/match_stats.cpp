@@ -4,13 +4,13 @@
 #include <cstddef>
 #include <limits>
 
+#include "sim/field.hpp"
+
 namespace pitch {
 namespace {
 
 using sim::PlayMode;
 using sim::Side;
-
-constexpr double kHalfPitchLength = 52.5;  // rcss PITCH_LENGTH / 2
 
 std::size_t idx(Side s) { return static_cast<std::size_t>(sim::side_index(s)); }
 
@@ -51,7 +51,7 @@ bool heads_into_goal(sim::Vec2 pos, sim::Vec2 vel, double decay, Side attacker, 
 }
 
 MatchStatsCollector::MatchStatsCollector(const sim::ServerParams& sp)
-    : half_length_(kHalfPitchLength), goal_half_width_(sp.goal_width * 0.5), ball_decay_(sp.ball_decay) {}
+    : half_length_(sim::field::kPitchHalfLength), goal_half_width_(sp.goal_width * 0.5), ball_decay_(sp.ball_decay) {}
 
 void MatchStatsCollector::observe(const sim::World& world) {
   // Goals first: a goal scored in the same step as the kick that made it is one shot (the
@@ -97,7 +97,7 @@ void MatchStatsCollector::count_mode_entry(const sim::World& world) {
              mode_of_family(m, PlayMode::IndFreeKick_Left, side)) {
     // The goalie's free kick after a catch starts with the ball in the goalie's hands.
     const bool after_catch = world.ball_holder >= 0 &&
-                             world.players[static_cast<std::size_t>(world.ball_holder)].side == side;
+                             world.at(world.ball_holder).side == side;
     if (!after_catch) ++stats_.team[idx(side)].free_kicks;
   }
 }
@@ -143,7 +143,7 @@ void MatchStatsCollector::count_touches(const sim::World& world, bool ball_went_
 
   // Pass resolution: the first touch by another player after a kick.
   if (pending_kicker_ >= 0 && other_than_pending) {
-    const std::size_t t = idx(world.players[static_cast<std::size_t>(pending_kicker_)].side);
+    const std::size_t t = idx(world.at(pending_kicker_).side);
     if (touched[t] && !touched[1 - t]) ++stats_.team[t].passes;
     pending_kicker_ = -1;
   }
