@@ -12,11 +12,11 @@ AgentInput make_agent_input(const sim::Simulator& sim, const sim::Perception* pe
   input.side = slot < sim::kTeamSize ? sim::Side::Left : sim::Side::Right;
   input.unum = slot % sim::kTeamSize + 1;
   // (init SIDE UNUM MODE) after connecting as the goalie or not.
-  input.goalie = world.players[static_cast<std::size_t>(slot)].goalie;
+  input.goalie = world.at(slot).goalie;
   // change_player_type tells a player its teammates' types (spec §8.10), not the opponents'.
   const int first_mate = input.side == sim::Side::Right ? sim::kTeamSize : 0;
   for (int u = 0; u < sim::kTeamSize; ++u)
-    input.team_types[static_cast<std::size_t>(u)] = world.players[static_cast<std::size_t>(first_mate + u)].type;
+    input.team_types[static_cast<std::size_t>(u)] = world.at(first_mate + u).type;
   if (perception != nullptr) {
     const sim::Percept& percept = perception->percept(slot);
     input.percept = &percept;

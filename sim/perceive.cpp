@@ -33,7 +33,7 @@ void Perception::sense(Simulator& sim) {
       std::swap(storage, *p.see);
       p.see.reset();
     }
-    const Player& player = sim.world().players[static_cast<std::size_t>(slot)];
+    const Player& player = sim.world().at(slot);
     if (!player.enabled) {
       p.fullstate.reset();
       p.sense_body = SenseBody{};

@@ -206,7 +206,7 @@ void Core::assign_team_types(Side side) {
   std::map<int, int> used;  // type -> use count; -1 = players not (yet) substituted
   std::deque<int> order;    // the goalie first, then unum order
   for (int slot = 0; slot < kNumPlayers; ++slot) {
-    const Player& p = world().players[static_cast<std::size_t>(slot)];
+    const Player& p = world().at(slot);
     if (!p.enabled || p.side != side) continue;
     ++used[substituted_type(p)];
     if (p.goalie) order.push_front(slot); else order.push_back(slot);

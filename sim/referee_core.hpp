@@ -85,7 +85,7 @@ class Core {
   const ServerParams& sp() const { return stadium_.params().server; }
   const PlayerParams& pp() const { return stadium_.params().player; }
   Rng& rng() { return stadium_.rng(); }
-  Player& player(int slot) { return world().players[static_cast<std::size_t>(slot)]; }
+  Player& player(int slot) { return world().at(slot); }
   double player_size(const Player& p) const { return stadium_.type_of(p).player_size; }
   const PlayerType& type_of(const Player& p) const { return stadium_.type_of(p); }
   int num_types() const { return stadium_.num_types(); }

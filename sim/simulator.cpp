@@ -20,7 +20,7 @@ Simulator::Simulator(std::shared_ptr<const Model> model, std::uint64_t seed)
     : model_(std::move(model)), rng_(seed, StreamId::Physics) {
   if (model_->types.empty()) throw std::invalid_argument("Simulator: no player types");
   for (int slot = 0; slot < kNumPlayers; ++slot) {
-    Player& p = world_.players[static_cast<std::size_t>(slot)];
+    Player& p = world_.at(slot);
     p.side = slot < kTeamSize ? Side::Left : Side::Right;
     p.unum = slot % kTeamSize + 1;
     p.enabled = false;
@@ -118,7 +118,7 @@ void Simulator::set_team_name(Side side, std::string name) {
 void Simulator::set_player_type(int slot, int type) {
   if (type < 0 || type >= static_cast<int>(model_->types.size()))
     throw std::invalid_argument("set_player_type: type out of range");
-  Player& p = world_.players[static_cast<std::size_t>(slot)];
+  Player& p = world_.at(slot);
   p.type = type;
   recover(p);
 }
@@ -169,7 +169,7 @@ bool Simulator::ball_kickable(const Player& p) const {
 
 void Simulator::execute(int slot, const Command& c) {
   finish_previous_step();
-  Player& p = world_.players[static_cast<std::size_t>(slot)];
+  Player& p = world_.at(slot);
   if (!p.enabled) return;
   switch (c.type) {
     case CommandType::Dash: do_dash(p, c); break;
@@ -286,7 +286,7 @@ void Simulator::step() {
 }
 
 void Simulator::ball_caught(int slot) {
-  const Player& g = world_.players[static_cast<std::size_t>(slot)];
+  const Player& g = world_.at(slot);
   const bool shootout = world_.mode >= PlayMode::PenaltySetup_Left && world_.mode <= PlayMode::PenaltyScore_Right;
   if (!shootout) announce(g.side == Side::Left ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
   collisions();
@@ -308,7 +308,7 @@ void Simulator::trainer_move_ball(Vec2 pos, Vec2 vel) {
 void Simulator::trainer_move_player(int slot, Vec2 pos, std::optional<double> body_deg,
                                     std::optional<Vec2> vel) {
   finish_previous_step();
-  Player& p = world_.players[static_cast<std::size_t>(slot)];
+  Player& p = world_.at(slot);
   p.pos = pos;
   if (body_deg) {
     p.body = p.body_pending = normalize_angle(deg2rad(*body_deg));

@@ -76,7 +76,7 @@ class ChaserFixture : public ::testing::Test {
   }
 
   sim::World& w() { return sim->world(); }
-  sim::Player& pl(int s) { return w().players[static_cast<std::size_t>(s)]; }
+  sim::Player& pl(int s) { return w().at(s); }
   void place(int s, Vec2 pos, double body_deg = 0.0, Vec2 vel = {}) {
     sim->trainer_move_player(s, pos, body_deg, vel);
     dirty = true;

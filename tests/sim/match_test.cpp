@@ -26,7 +26,7 @@ struct Chasers final : sim::CycleDriver {
   sim::Rng rng{7, 99};
   void decide(const Match& m, int slot, sim::Commands& out) override {
     const sim::World& w = m.world();
-    const sim::Player& p = w.players[static_cast<std::size_t>(slot)];
+    const sim::Player& p = w.at(slot);
     if (!p.enabled) return;
     const Vec2 to_ball = w.ball.pos - p.pos;
     // Only the player of each team nearest the ball plays it; the others hold their ground.

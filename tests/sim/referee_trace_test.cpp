@@ -184,7 +184,7 @@ void replay(const std::string& name) {
       positions.note(round, "ball");
     for (const P& p : players) {
       const json& r = next.at("players").at(p.id);
-      const sim::Player& q = w.players[static_cast<std::size_t>(p.slot)];
+      const sim::Player& q = w.at(p.slot);
       if (!near(q.pos.x, r.at("x")) || !near(q.pos.y, r.at("y")))
         positions.note(round, p.id + " at (" + std::to_string(q.pos.x) + ", " + std::to_string(q.pos.y) + ") vs (" +
                                   std::to_string(r.at("x").get<double>()) + ", " +

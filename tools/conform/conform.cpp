@@ -122,7 +122,7 @@ class Comparer {
     }
     for (std::size_t i = 0; i < trace_.players.size(); ++i) {
       if (!rec.players[i]) continue;
-      compare_player(s, round, trace_.players[i], w.players[static_cast<std::size_t>(trace_.players[i].slot)],
+      compare_player(s, round, trace_.players[i], w.at(trace_.players[i].slot),
                      *rec.players[i], simulator.sp().visible_angle);
     }
   }
@@ -273,7 +273,7 @@ double probe_value(const Probe& pr, const Trace& t, const sim::World& w) {
     pos = w.ball.pos;
     vel = w.ball.vel;
   } else {
-    const Player& p = w.players[static_cast<std::size_t>(t.players[static_cast<std::size_t>(pr.object)].slot)];
+    const Player& p = w.at(t.players[static_cast<std::size_t>(pr.object)].slot);
     pos = p.pos;
     vel = p.vel;
   }

@@ -159,7 +159,7 @@ void replay(const Trace& t, const std::vector<Phase>& phases, bool build, std::u
 
   sim::Rng scratch(see_seed, 0x999);
   auto tries = [&](std::size_t i, int count, bool before_sense_body, int produced_round) {
-    sim::Player& p = s.world().players[static_cast<std::size_t>(t.players[i].slot)];
+    sim::Player& p = s.world().at(t.players[i].slot);
     for (int k = 0; k < count; ++k) {
       if (!sim::see_try(p)) continue;
       Produced out;
@@ -184,7 +184,7 @@ void replay(const Trace& t, const std::vector<Phase>& phases, bool build, std::u
     RoundSees(const Trace& trace, const std::vector<Phase>& ph, const std::vector<std::size_t>& index, decltype(tries)& st)
         : t(trace), phases(ph), index_of_slot(index), see_tries(st) {}
     const sim::Player& player(const sim::Match& m, std::size_t i) const {
-      return m.world().players[static_cast<std::size_t>(t.players[i].slot)];
+      return m.world().at(t.players[i].slot);
     }
 
     void before_commands(sim::Match& m) override {
@@ -196,7 +196,7 @@ void replay(const Trace& t, const std::vector<Phase>& phases, bool build, std::u
     void after_commands(sim::Match& m) override {
       if (r == 0) {
         for (std::size_t i = 0; i < t.players.size(); ++i)
-          m.sim().world().players[static_cast<std::size_t>(t.players[i].slot)].see_counter = phases[i].counter;
+          m.sim().world().at(t.players[i].slot).see_counter = phases[i].counter;
       }
       // Classic tries between the commands and the next step: they arrive before round r+1's sense_body.
       for (std::size_t i = 0; i < t.players.size(); ++i) {
