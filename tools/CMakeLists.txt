@@ -2,7 +2,10 @@
 file(GLOB_RECURSE TOOLS_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
 add_library(pitch_tools STATIC ${TOOLS_LIB_SOURCES})
 target_include_directories(pitch_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pitch_tools PUBLIC sim agents planner render nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(pitch_tools PUBLIC sim agents planner render nlohmann_json::nlohmann_json fmt::fmt
+                      Threads::Threads)
+# The command implementations parse their own options.
+target_link_libraries(pitch_tools PRIVATE CLI11::CLI11)
 
 add_executable(pitch_bin ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 set_target_properties(pitch_bin PROPERTIES OUTPUT_NAME pitch)
