@@ -7,8 +7,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+option(PITCH_WERROR "Treat compiler warnings as errors (-Werror)" OFF)
+
 # Determinism: strict IEEE arithmetic, no contraction of a*b+c into FMA.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+add_compile_options(-Wall -Wextra -Wshadow -ffp-contract=off)
+if(PITCH_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

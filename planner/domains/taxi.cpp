@@ -107,8 +107,18 @@ std::string Taxi::action_name(Action a) {
 
 std::string Taxi::state_name(State s) {
   const int p = passenger(s);
-  return "(" + std::to_string(x(s)) + "," + std::to_string(y(s)) + "," + (p == kInTaxi ? "taxi" : kLandmarkName[p]) +
-         "," + kLandmarkName[destination(s)] + ")";
+  // Appended piece by piece: GCC 12 misreads `"(" + std::string` as an overlapping memcpy
+  // (-Wrestrict, a known false positive).
+  std::string name = "(";
+  name += std::to_string(x(s));
+  name += ",";
+  name += std::to_string(y(s));
+  name += ",";
+  name += p == kInTaxi ? "taxi" : kLandmarkName[p];
+  name += ",";
+  name += kLandmarkName[destination(s)];
+  name += ")";
+  return name;
 }
 
 void Taxi::no_completion_model(TaskRef parent, TaskRef child) {

@@ -12,7 +12,9 @@ TEST(Formation, KickOffPositionsAreInTheOwnHalfAndOutOfTheCircle) {
     const sim::Vec2 p = kick_off_position(unum);
     // A move to x >= -player_size draws the server's warning (spec §4.8).
     EXPECT_LT(p.x, -0.3) << unum;
-    if (unum != 10) EXPECT_GT(p.r(), 9.15 + 0.3) << unum;  // only the kick-off taker stands in it
+    if (unum != 10) {
+      EXPECT_GT(p.r(), 9.15 + 0.3) << unum;  // only the kick-off taker stands in it
+    }
   }
   EXPECT_LT(kick_off_position(10).r(), 1.0);
 }

@@ -165,9 +165,9 @@ TYPED_TEST(AllPlanners, ReturnsAgainstTheValueIterationOptimum) {
 }
 
 TYPED_TEST(AllPlanners, ClearForgetsStatsAndNewEpisodeDoesNot) {
-  using P = typename TestFixture::P;
+  using Tested = typename TestFixture::P;  // not P: that would shadow the fixture's own
   SplitMix64Source own(1), starts(2);
-  P agent(this->domain, options_for(std::type_identity<P>{}, this->domain), own);
+  Tested agent(this->domain, options_for(std::type_identity<Tested>{}, this->domain), own);
   const auto s = this->domain.sample_start(starts);
   agent.decide(s);
   agent.new_episode();

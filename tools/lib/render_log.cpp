@@ -144,13 +144,13 @@ RenderLogReport render_log(const RenderLogOptions& o, std::ostream& messages) {
         file = (fs::path(o.out_dir) / frame_file_name(f.time, f.stoppage, stoppage_digits)).string();
       worker.post([&report, &video, &messages, file = std::move(file), image = std::move(image)] {
         if (!file.empty()) {
-          const Clock::time_point t = Clock::now();
+          const Clock::time_point write_start = Clock::now();
           render::write_png(file, image);
           report.frame_files.push_back(file);
-          report.write_seconds += seconds_since(t);
+          report.write_seconds += seconds_since(write_start);
         }
         if (video) {
-          const Clock::time_point t = Clock::now();
+          const Clock::time_point video_start = Clock::now();
           try {
             video->write(image);
           } catch (const render::RenderError& e) {
@@ -158,7 +158,7 @@ RenderLogReport render_log(const RenderLogOptions& o, std::ostream& messages) {
             messages << "pitch render: " << e.what() << "\n" << std::flush;
             video.reset();
           }
-          report.video_seconds += seconds_since(t);
+          report.video_seconds += seconds_since(video_start);
         }
       });
     }

@@ -32,7 +32,8 @@ std::optional<std::string> find_on_path(const std::string& program, const std::s
   for (;;) {
     const std::size_t colon = path_list.find(':', start);
     std::string dir = path_list.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
-    if (dir.empty()) dir = ".";
+    // push_back, not dir = ".": GCC 12 reports a false -Wrestrict on that assignment.
+    if (dir.empty()) dir.push_back('.');
     const std::string candidate = dir + "/" + program;
     if (::access(candidate.c_str(), X_OK) == 0) return candidate;
     if (colon == std::string::npos) return std::nullopt;
