@@ -11,7 +11,7 @@
 
 #include "sim/params.hpp"
 #include "sim/player_type.hpp"
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 #include "sim/world.hpp"
 
 namespace render {

@@ -1,7 +1,7 @@
 // catch (spec §4.7): the goalie's catch, its ban, its areas and the punch on failure.
 #include <algorithm>
 
-#include "sim/referee.hpp"
+#include "sim/referee/referee.hpp"
 #include "sim/simulator.hpp"
 
 namespace sim {

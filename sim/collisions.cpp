@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "sim/referee.hpp"
+#include "sim/referee/referee.hpp"
 #include "sim/simulator.hpp"
 
 namespace sim {

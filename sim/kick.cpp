@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/referee.hpp"
+#include "sim/referee/referee.hpp"
 #include "sim/simulator.hpp"
 
 namespace sim {

@@ -15,7 +15,7 @@
 
 #include "sim/command.hpp"
 #include "sim/perceive.hpp"
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 #include "sim/rng.hpp"
 #include "sim/simulator.hpp"
 #include "sim/state_visit.hpp"

@@ -1,6 +1,6 @@
 // What one player perceives in one cycle, as plain structs (spec §8): sense_body every cycle,
 // see on its view schedule, hear, and fullstate when switched on. A formatter writes each one
-// as the exact rcssserver text message and a parser reads such text back (sim/percept_text.hpp).
+// as the exact rcssserver text message and a parser reads such text back (sim/text/percept_text.hpp).
 #pragma once
 #include <array>
 #include <cstdint>

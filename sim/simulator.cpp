@@ -4,10 +4,17 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "sim/referee.hpp"
-#include "sim/referee_core.hpp"
+#include "sim/field.hpp"
+#include "sim/referee/referee.hpp"
+#include "sim/referee/core.hpp"
 
 namespace sim {
+
+namespace {
+// Where rcss parks a player that is not on the field: 3 m apart per unum on the own side,
+// 3 m beyond the bottom touch line (spec §2.5, §11.1).
+Vec2 parking_position(Side side, int unum) { return {-unum * 3.0 * side_sign(side), -field::kPitchHalfWidth - 3.0}; }
+}  // namespace
 
 Simulator::Simulator(const Params& params, std::uint64_t seed, SimulatorOptions options)
     : Simulator(params, generate_player_types(params, static_cast<std::uint32_t>(seed)), seed, options) {}
@@ -25,7 +32,7 @@ Simulator::Simulator(std::shared_ptr<const Model> model, std::uint64_t seed)
     p.unum = slot % kTeamSize + 1;
     p.enabled = false;
     // Parking position of an unconnected slot (spec §2.5, §11.1).
-    p.pos = {-p.unum * 3.0 * side_sign(p.side), -34.0 - 3.0};
+    p.pos = parking_position(p.side, p.unum);
     p.stamina = model_->params.server.stamina_max;
     p.capacity = model_->params.server.stamina_capacity;
     p.arm_timer = model_->params.server.point_to_duration;
@@ -97,7 +104,7 @@ void Simulator::connect(Side side, int unum, bool goalie, int version) {
   p.enabled = true;
   p.goalie = goalie;
   p.type = 0;
-  p.pos = {-unum * 3.0 * side_sign(side), -34.0 - 3.0};
+  p.pos = parking_position(side, unum);
   p.vel = p.accel = {0.0, 0.0};
   // Q1: only the committed angle faces the own direction; the pending angle stays 0.
   p.body = side == Side::Left ? 0.0 : kPi;

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "agents/registry.hpp"
-#include "sim/rcg_writer.hpp"
+#include "sim/log/rcg_writer.hpp"
 #include "sim/state_hash.hpp"
 
 namespace {

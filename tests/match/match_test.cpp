@@ -19,7 +19,7 @@
 #include <unistd.h>
 
 #include "sim/perceive.hpp"
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 #include "agents/agent_input.hpp"
 #include "tools/match/bench.hpp"
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/player_type.hpp"
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 
 namespace {
 

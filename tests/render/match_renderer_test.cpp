@@ -11,7 +11,7 @@
 
 #include "render/demo_frame.hpp"
 #include "render/overlays.hpp"
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 #include "render_test_env.hpp"
 
 namespace {

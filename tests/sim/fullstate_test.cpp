@@ -6,7 +6,7 @@
 
 #include "sim/fullstate.hpp"
 #include "sim/perceive.hpp"
-#include "sim/percept_text.hpp"
+#include "sim/text/percept_text.hpp"
 #include "tests/sim/physics_fixture.hpp"
 
 namespace sim {

@@ -8,7 +8,7 @@
 
 #include "sim/hear.hpp"
 #include "sim/perceive.hpp"
-#include "sim/percept_text.hpp"
+#include "sim/text/percept_text.hpp"
 #include "tests/sim/physics_fixture.hpp"
 
 namespace sim {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "sim/percept_text.hpp"
-#include "sim/see_text.hpp"
+#include "sim/text/percept_text.hpp"
+#include "sim/text/see_text.hpp"
 #include "sim/state_file.hpp"
 #include "sim/state_hash.hpp"
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/perceive.hpp"
-#include "sim/percept_text.hpp"
+#include "sim/text/percept_text.hpp"
 #include "tests/sim/physics_fixture.hpp"
 
 namespace sim {

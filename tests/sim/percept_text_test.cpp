@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/percept_text.hpp"
+#include "sim/text/percept_text.hpp"
 
 namespace sim {
 namespace {

@@ -1,5 +1,5 @@
 // Tests of the rcg reader on the real rcssserver 19.0.0 logs, and its errors for damaged logs.
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 // Tests of the rcg writer: number text identical to std::ostream, byte-exact lines against the
 // real rcssserver 19.0.0 logs, the writer's logging rules, file handling and naming.
-#include "sim/rcg_writer.hpp"
+#include "sim/log/rcg_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,7 +13,7 @@
 #include <limits>
 #include <sstream>
 
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 #include "sim/rng.hpp"
 
 #include "tests/support/test_files.hpp"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/referee.hpp"
-#include "sim/referee_components.hpp"
+#include "sim/referee/referee.hpp"
+#include "sim/referee/components.hpp"
 #include "sim/simulator.hpp"
 
 namespace referee_test {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "sim/referee_geometry.hpp"
+#include "sim/referee/geometry.hpp"
 
 namespace {
 

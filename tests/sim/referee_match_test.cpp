@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/referee.hpp"
+#include "sim/referee/referee.hpp"
 #include "sim/simulator.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 
 #include "sim/command.hpp"
 #include "sim/match.hpp"
-#include "sim/referee.hpp"
+#include "sim/referee/referee.hpp"
 #include "sim/simulator.hpp"
 
 namespace {

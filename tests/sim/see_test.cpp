@@ -9,7 +9,7 @@
 #include "sim/landmarks.hpp"
 #include "sim/perceive.hpp"
 #include "sim/see.hpp"
-#include "sim/see_text.hpp"
+#include "sim/text/see_text.hpp"
 #include "sim/simulator.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/see_text.hpp"
+#include "sim/text/see_text.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "agents/chaser/formation.hpp"
 #include "sim/see.hpp"
-#include "sim/see_text.hpp"
+#include "sim/text/see_text.hpp"
 #include "sim/simulator.hpp"
 
 namespace {

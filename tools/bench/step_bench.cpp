@@ -9,7 +9,7 @@
 #include <string>
 
 #include "agents/chaser/formation.hpp"
-#include "sim/rcg_writer.hpp"
+#include "sim/log/rcg_writer.hpp"
 #include "sim/simulator.hpp"
 #include "tools/match/match.hpp"
 

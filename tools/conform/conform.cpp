@@ -26,7 +26,7 @@
 
 #include "sim/match.hpp"
 #include "sim/perceive.hpp"
-#include "sim/percept_text.hpp"
+#include "sim/text/percept_text.hpp"
 #include "sim/simulator.hpp"
 #include "tools/exit_codes.hpp"
 #include "tools/conform/conform_received.hpp"

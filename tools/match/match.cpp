@@ -15,7 +15,7 @@
 #include "sim/config.hpp"
 #include "agents/match_players.hpp"
 #include "sim/match.hpp"
-#include "sim/rcg_writer.hpp"
+#include "sim/log/rcg_writer.hpp"
 #include "sim/state_file.hpp"
 
 namespace pitch {

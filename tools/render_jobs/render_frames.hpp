@@ -7,7 +7,7 @@
 #include "render/frame.hpp"
 #include "sim/params.hpp"
 #include "sim/player_type.hpp"
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 
 namespace pitch {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 #include "tools/render_jobs/render_args.hpp"
 
 namespace pitch {

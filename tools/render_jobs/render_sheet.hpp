@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "render/image.hpp"
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 #include "tools/render_jobs/render_args.hpp"
 
 namespace pitch {

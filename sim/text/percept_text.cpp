@@ -2,7 +2,7 @@
 // rcssserver serializers field by field (a space before every group, the version decides which
 // groups exist); the readers walk the text with a small cursor and stop at the first character
 // that does not fit the layout, naming what was expected there.
-#include "sim/percept_text.hpp"
+#include "sim/text/percept_text.hpp"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,7 +1,7 @@
 // sim::Referee: the referee Core running on a Simulator.
-#include "sim/referee.hpp"
+#include "sim/referee/referee.hpp"
 
-#include "sim/referee_core.hpp"
+#include "sim/referee/core.hpp"
 #include "sim/simulator.hpp"
 
 namespace sim {

@@ -1,4 +1,4 @@
-#include "sim/referee_geometry.hpp"
+#include "sim/referee/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

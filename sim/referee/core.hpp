@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/referee.hpp"
-#include "sim/referee_geometry.hpp"
-#include "sim/referee_stadium.hpp"
+#include "sim/referee/referee.hpp"
+#include "sim/referee/geometry.hpp"
+#include "sim/referee/stadium.hpp"
 
 namespace sim::referee {
 
@@ -61,7 +61,7 @@ class Core {
   /// Copies every referee's state from `other` (a Core of another stadium); the stadium
   /// each Core judges stays its own.
   void assign_state(const Core& other);
-  /// Every member of the state, for sim/state_visit.hpp (defined in sim/referee_components.hpp).
+  /// Every member of the state, for sim/state_visit.hpp (defined in sim/referee/components.hpp).
   template <class V, class Self>
   static void visit_state(V& v, Self& core);
 
@@ -134,7 +134,7 @@ class Core {
   void discard(int slot);
   void set_player_state(int slot, std::uint32_t bits);
 
-  // --- placements (sim/referee_placement.cpp) --------------------------------
+  // --- placements (sim/referee/placement.cpp) --------------------------------
   /// Stadium::placePlayersInField: players outside 115×78 go to its nearest edge.
   void place_players_in_field();
   /// Referee::placePlayersInTheirField (spec §7.3).

@@ -2,7 +2,7 @@
 // (spec §7.3) and clearPlayersFromBall (spec §7.6).
 #include <cmath>
 
-#include "sim/referee_core.hpp"
+#include "sim/referee/core.hpp"
 
 namespace sim::referee {
 

@@ -1,6 +1,6 @@
 // The see text of rcssserver's player serializers (src/serializerplayerstdv*.cpp): one
 // " (NAME numbers [t|k])" per object, numbers through operator<< of a default ostream.
-#include "sim/see_text.hpp"
+#include "sim/text/see_text.hpp"
 
 #include <charconv>
 #include <vector>

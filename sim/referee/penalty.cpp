@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 namespace {

@@ -6,7 +6,7 @@
 #include <set>
 #include <vector>
 
-#include "sim/referee_core.hpp"
+#include "sim/referee/core.hpp"
 #include "sim/state_visit.hpp"
 
 namespace sim::referee {

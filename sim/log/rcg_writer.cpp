@@ -1,4 +1,4 @@
-#include "sim/rcg_writer.hpp"
+#include "sim/log/rcg_writer.hpp"
 
 #include <zlib.h>
 

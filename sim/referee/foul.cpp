@@ -3,7 +3,7 @@
 // and the restart.
 #include <cmath>
 
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 

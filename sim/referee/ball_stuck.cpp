@@ -1,5 +1,5 @@
 // BallStuckRef (spec §7.6): a drop ball when the ball stays put in play_on.
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 

@@ -3,7 +3,7 @@
 // (spec §7.3) that rcss keeps in this referee.
 #include <cmath>
 
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 

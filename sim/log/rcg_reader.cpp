@@ -1,4 +1,4 @@
-#include "sim/rcg_reader.hpp"
+#include "sim/log/rcg_reader.hpp"
 
 #include <zlib.h>
 

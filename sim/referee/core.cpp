@@ -1,14 +1,14 @@
 // Core: registration and dispatch, the play-mode change, ball placement, kick-off and half
 // time, scores, cards and the automatic type assignment. The placements shared by the
-// referees are in sim/referee_placement.cpp.
-#include "sim/referee_core.hpp"
+// referees are in sim/referee/placement.cpp.
+#include "sim/referee/core.hpp"
 
 #include <algorithm>
 #include <deque>
 #include <map>
 #include <string>
 
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 

@@ -1,6 +1,6 @@
 // What the referees need from the simulator they judge: the world, the parameters,
 // the player types, the physics random stream and a few stadium services. The
-// Simulator is its only implementation (sim/referee.cpp); the referee tests drive the
+// Simulator is its only implementation (sim/referee/referee.cpp); the referee tests drive the
 // referees through a real Simulator too.
 #pragma once
 #include <string>

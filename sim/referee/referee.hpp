@@ -3,7 +3,7 @@
 // (KeepawayRef is left out: `keepaway` is off by default and ignored), with the play-mode
 // changes and set-play placements they make.
 // The simulator calls the event hooks as rcss's Stadium does; analyse() runs once per step.
-// The machinery lives in sim/referee_core.hpp and sim/referee_components.hpp.
+// The machinery lives in sim/referee/core.hpp and sim/referee/components.hpp.
 #pragma once
 #include <memory>
 #include <vector>

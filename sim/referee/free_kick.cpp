@@ -1,6 +1,6 @@
 // FreeKickRef (spec §7.6, §7.9): set plays turn into play_on on a kick or a moving ball,
 // players are kept clear, goal kicks, drop-ball timers and free-kick faults.
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 namespace {

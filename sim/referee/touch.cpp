@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 

@@ -1,5 +1,5 @@
 // TimeRef (spec §7.2): half time, extra halves and the end of the match.
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 

@@ -1,6 +1,6 @@
 // CatchRef (spec §7.8): a goalie's catch becomes a free kick, or a catch fault outside the
 // area, or a back pass after a teammate's kick; the restarts after those offences.
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 namespace {

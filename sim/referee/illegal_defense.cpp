@@ -2,7 +2,7 @@
 // opponents attack, for illegal_defense_duration steps. Off while illegal_defense_number = 0.
 #include <cmath>
 
-#include "sim/referee_components.hpp"
+#include "sim/referee/components.hpp"
 
 namespace sim::referee {
 
