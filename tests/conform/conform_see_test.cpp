@@ -1,6 +1,6 @@
 // pitch conform, see column: every recorded see message of a trace with recorded.see is compared
 // with ours (tools/conform/conform_see.hpp). Both reference observation traces pass with the counts
-// tests/sim/see_trace_test.cpp reports; a copy of observation.jsonl with one distance changed in
+// tests/conform/see_trace_test.cpp reports; a copy of observation.jsonl with one distance changed in
 // one see must FAIL on exactly that see, and name it in the row, the table and the JSON.
 #include <gtest/gtest.h>
 

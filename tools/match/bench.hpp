@@ -1,6 +1,6 @@
 // `pitch bench`: a fixed set of seeded short matches whose state hash is the
 // behaviour signature. A change in the signature is a change in behaviour; the value is
-// pinned in tests/tools/match_test.cpp (Bench.SignatureIsPinned) and changes in the commit
+// pinned in tests/match/match_test.cpp (Bench.SignatureIsPinned) and changes in the commit
 // that changes behaviour, which names it.
 #pragma once
 #include <cstdint>
