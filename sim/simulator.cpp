@@ -318,7 +318,13 @@ void Simulator::trainer_move_player(int slot, Vec2 pos, std::optional<double> bo
   Player& p = world_.at(slot);
   p.pos = pos;
   if (body_deg) {
-    p.body = p.body_pending = normalize_angle(deg2rad(*body_deg));
+    // rcss clamps the trainer's angle into [minmoment, maxmoment] and does not normalise it:
+    // a trainer (move (player Right 2) -35 -2 185 0 0) then (kick 100 0) left the player with
+    // body 180 in rcssserver 19.0.0 (its sense_body said (speed 0 -180) and the ball ran exactly
+    // along -x), where normalising gave -175 (spec rcss-protocol §6.3). The ball's move takes no
+    // angle, and the players' own move has none.
+    const double clamped = std::clamp(*body_deg, model_->params.server.minmoment, model_->params.server.maxmoment);
+    p.body = p.body_pending = deg2rad(clamped);
   }
   if (vel) p.vel = *vel;
   collisions();

@@ -119,7 +119,8 @@ class Simulator {
   // --- trainer (offline coach) ---------------------------------------------
   /// (move (ball) x y [dir [vx vy]]): position and velocity; a held ball is released.
   void trainer_move_ball(Vec2 pos, Vec2 vel);
-  /// (move (player T U) x y [body [vx vy]]): global frame, body in degrees; collisions after.
+  /// (move (player T U) x y [body [vx vy]]): global frame, body in degrees clamped to
+  /// [minmoment, maxmoment] (not normalised, as rcss); collisions after.
   void trainer_move_player(int slot, Vec2 pos, std::optional<double> body_deg, std::optional<Vec2> vel);
   /// (recover): recoverAll for every player.
   void trainer_recover() { recover_all(); }
