@@ -142,6 +142,7 @@ class Lines {
     std::string l;
     while (std::getline(in, l)) lines_.push_back(l);
   }
+  const std::string& name() const { return name_; }
   [[noreturn]] void fail(const std::string& key, const std::string& why) const {
     throw StateFileError(name_ + ":" + std::to_string(next_) + ": " + (key.empty() ? "" : key + ": ") + why);
   }
@@ -242,6 +243,33 @@ class Reader {
   Path path_;
 };
 
+/// Checks every member that holds a player slot (-1: none): a file must not make the
+/// referees index out of the 22 players.
+class SlotCheck {
+ public:
+  static constexpr bool mutates = false;
+  static constexpr bool names = true;
+  explicit SlotCheck(Lines& lines) : lines_(lines) {}
+  void enter(std::string_view name) { path_.enter(name); }
+  void leave() { path_.leave(); }
+  template <class T>
+  void leaf(std::string_view name, const T& x) {
+    if constexpr (std::is_same_v<T, int>) {
+      static constexpr std::string_view kSlotNames[] = {"slot", "ball_holder", "last_touched", "last_indirect_kicker",
+                                                         "kick_taker", "last_back_passer", "before_last_back_passer",
+                                                         "last_taker"};
+      for (std::string_view s : kSlotNames)
+        if (name == s && (x < -1 || x >= kNumPlayers))
+          throw StateFileError(lines_.name() + ": " + path_.key(name) + ": " + std::to_string(x) +
+                               " is not -1 or a slot 0..21");
+    }
+  }
+
+ private:
+  Lines& lines_;
+  Path path_;
+};
+
 void write_params(Writer& w, const Params& params) {
   for (const ParamInfo& info : param_table()) {
     const std::string key = "model." + info.key();
@@ -310,10 +338,8 @@ SavedMatch parse_match_state(const std::string& text, const std::string& name) {
   for (const Player& p : w.players)
     if (p.type < 0 || p.type >= static_cast<int>(saved.match.sim().types().size()))
       lines.fail("match.sim.world.players", "a player has type " + std::to_string(p.type) + ", which the model lacks");
-  if (w.ball_holder < -1 || w.ball_holder >= kNumPlayers)
-    lines.fail("match.sim.world.ball_holder", std::to_string(w.ball_holder) + " is not -1 or a slot 0..21");
-  for (const Simulator::Said& said : saved.match.sim().said())
-    if (said.slot < 0 || said.slot >= kNumPlayers) lines.fail("match.sim.said", "a say from slot " + std::to_string(said.slot));
+  SlotCheck slots(lines);
+  visit(slots, "match", saved.match);
   std::array<bool, kNumPlayers> in_order{};
   for (int slot : saved.match.order()) {
     if (slot < 0 || slot >= kNumPlayers || in_order[static_cast<std::size_t>(slot)])

@@ -276,7 +276,12 @@ TEST(StateFile, BadFilesNameLineAndKey) {
   const std::size_t holder = line_of("match.sim.world.ball_holder");
   bad = lines;
   bad[holder] = "match.sim.world.ball_holder 22";
-  EXPECT_NE(error_of(joined(bad)).find("ball_holder"), std::string::npos);
+  EXPECT_EQ(error_of(joined(bad)), "s.state: match.sim.world.ball_holder: 22 is not -1 or a slot 0..21");
+
+  const std::size_t touched = line_of("match.sim.referee.touch_ref.last_touched");
+  bad = lines;
+  bad[touched] = "match.sim.referee.touch_ref.last_touched 40";
+  EXPECT_EQ(error_of(joined(bad)), "s.state: match.sim.referee.touch_ref.last_touched: 40 is not -1 or a slot 0..21");
 
   const std::size_t order0 = line_of("match.order.0");
   bad = lines;
