@@ -1,5 +1,7 @@
 #include "render/frame.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "sim/arm_state.hpp"
@@ -116,7 +118,8 @@ Frame make_frame(const sim::RcgFrame& r, const sim::Params& params, const std::v
   return f;
 }
 
-BallTrail::BallTrail(std::size_t length, int max_gap) : length_(length), max_gap_(max_gap) {}
+BallTrail::BallTrail(std::size_t length, int max_gap, double max_step)
+    : length_(length), max_gap_(max_gap), max_step_(max_step) {}
 
 void BallTrail::clear() {
   points_.clear();
@@ -125,6 +128,12 @@ void BallTrail::clear() {
 
 void BallTrail::apply(Frame& frame) {
   if (last_time_ >= 0 && (frame.time < last_time_ || frame.time - last_time_ > max_gap_)) points_.clear();
+  if (!points_.empty()) {
+    // A collision pushes the ball by less than a player's and the ball's sizes (< 1 m).
+    constexpr double kCollisionSlack = 1.0;
+    const double reach = max_step_ * std::max(frame.time - last_time_, 0) + kCollisionSlack;
+    if ((frame.ball - points_.back()).r() > reach) points_.clear();
+  }
   // A stoppage repeat with the ball where it was is the same instant: not a new trail point.
   const bool same_instant = !points_.empty() && frame.time == last_time_ && points_.back() == frame.ball;
   const std::size_t n = points_.size() - (same_instant ? 1 : 0);

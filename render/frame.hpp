@@ -76,10 +76,14 @@ Frame make_frame(const sim::RcgFrame& frame, const sim::Params& params, const st
 /// in a log) starts the trail over.
 class BallTrail {
  public:
-  explicit BallTrail(std::size_t length = 10, int max_gap = 50);
+  /// `max_step`: the farthest the ball can travel in one cycle (rcss ball_speed_max, m).
+  explicit BallTrail(std::size_t length = 10, int max_gap = 50, double max_step = 3.0);
   /// Sets frame.ball_trail to the positions recorded before it (oldest first, at most
   /// `length`), then records the frame's ball. A repeated picture of the same instant with
-  /// the ball where it was adds nothing.
+  /// the ball where it was adds nothing. The trail starts over when time runs backwards or
+  /// jumps past `max_gap`, and when the ball jumped farther than it can travel (max_step per
+  /// cycle, plus a collision's push): the referee or the trainer placed it (a kick-off after
+  /// a goal, a drop ball), and a trail across the pitch would show a flight that never was.
   void apply(Frame& frame);
   void clear();
   std::size_t length() const { return length_; }
@@ -87,6 +91,7 @@ class BallTrail {
  private:
   std::size_t length_;
   int max_gap_;
+  double max_step_;
   int last_time_ = -1;
   std::deque<sim::Vec2> points_;
 };

@@ -154,6 +154,37 @@ TEST(BallTrail, KeepsTheLastPositionsOldestFirst) {
   }
 }
 
+TEST(BallTrail, StartsOverWhenTheRefereePlacesTheBall) {
+  render::BallTrail trail(10);
+  render::Frame f;
+  for (int t = 100; t <= 103; ++t) {  // a shot rolling into the goal, 2.5 m a cycle
+    f.time = t;
+    f.ball = {45.0 + 2.5 * (t - 100), 0.0};
+    trail.apply(f);
+  }
+  ASSERT_EQ(f.ball_trail.size(), 3u);
+  f.stoppage = 1;  // the kick-off placement, at the same instant
+  f.ball = {0.0, 0.0};
+  trail.apply(f);
+  EXPECT_TRUE(f.ball_trail.empty());
+  f.time = 104;
+  f.stoppage = 0;
+  f.ball = {0.5, 0.0};
+  trail.apply(f);
+  ASSERT_EQ(f.ball_trail.size(), 1u);
+  EXPECT_EQ(f.ball_trail[0], sim::Vec2(0.0, 0.0));
+  // A fast ball seen two cycles apart is still one flight: 5.9 m in two cycles.
+  f.time = 106;
+  f.ball = {6.4, 0.0};
+  trail.apply(f);
+  EXPECT_EQ(f.ball_trail.size(), 2u);
+  // A drop ball 20 m away two cycles later is not.
+  f.time = 108;
+  f.ball = {6.4, 20.0};
+  trail.apply(f);
+  EXPECT_TRUE(f.ball_trail.empty());
+}
+
 TEST(BallTrail, StoppageRepeatsAddNothingAndSeeksStartOver) {
   render::BallTrail trail(10, 5);
   render::Frame f;
