@@ -13,7 +13,7 @@ namespace sim {
 
 enum class CommandType : std::uint8_t {
   Dash, Turn, TurnNeck, Kick, Tackle, Catch, Move, ChangeView, Say, PointTo, PointToOff,
-  AttentionTo, AttentionToOff, ChangeFocus, SynchSee, GaussianSee,
+  AttentionTo, AttentionToOff, ChangeFocus, SynchSee, GaussianSee, Ear,
 };
 
 /// One dash leg argument of the v19 bipedal form.
@@ -27,7 +27,8 @@ struct DashArg {
 /// Dash: left/right (classic forms set both to the same power and dir, `bipedal` false);
 /// Turn: a = moment; TurnNeck: a = moment; Kick: a = power, b = dir; Tackle: a = power or dir,
 /// foul = intentional-foul flag; Catch: a = dir; Move: a = x, b = y; ChangeView: width, quality;
-/// Say: message; PointTo: a = dist, b = dir; AttentionTo: message = our|opp|l|r|left|right|TEAMNAME, unum; ChangeFocus: a = dist moment, b = dir moment.
+/// Say: message; PointTo: a = dist, b = dir; AttentionTo: message = our|opp|l|r|left|right|TEAMNAME, unum; ChangeFocus: a = dist moment, b = dir moment;
+/// Ear: ear_on, message = the side token (empty: both sides), ear_complete / ear_partial = which kinds it sets.
 struct Command {
   CommandType type = CommandType::Turn;
   double a = 0.0;
@@ -38,7 +39,10 @@ struct Command {
   ViewWidth width = ViewWidth::Normal;
   std::optional<bool> high_quality;  ///< change_view's quality when given
   int unum = 0;
-  std::string message;               ///< say text, or attentionto team token
+  std::string message;               ///< say text, or attentionto / ear team token
+  bool ear_on = true;                ///< ear: on or off
+  bool ear_complete = true;          ///< ear: sets the complete messages (no kind given: both)
+  bool ear_partial = true;           ///< ear: sets the partial messages
 
   static Command dash(double power, double dir = 0.0) {
     Command c; c.type = CommandType::Dash; c.left = {true, power, dir}; c.right = c.left; return c;
@@ -62,6 +66,11 @@ struct Command {
   static Command say(std::string msg) { Command c; c.type = CommandType::Say; c.message = std::move(msg); return c; }
   static Command pointto(double dist, double dir) {
     Command c; c.type = CommandType::PointTo; c.a = dist; c.b = dir; return c;
+  }
+  /// (ear (on|off [TEAM] [partial|complete])): `team` empty for both sides; kinds both when neither is given.
+  static Command ear(bool on, std::string team = {}, bool complete = true, bool partial = true) {
+    Command c; c.type = CommandType::Ear; c.ear_on = on; c.message = std::move(team);
+    c.ear_complete = complete; c.ear_partial = partial; return c;
   }
   static Command change_focus(double dist, double dir) {
     Command c; c.type = CommandType::ChangeFocus; c.a = dist; c.b = dir; return c;

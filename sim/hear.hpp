@@ -14,8 +14,8 @@
 
 namespace sim {
 
-/// The listener's (ear ...) settings, by the speaker's side (rcss default: complete on, partial off).
-/// The ear command itself is not implemented: every listener uses the defaults.
+/// The listener's (ear ...) settings, by the speaker's side (rcss default: complete on, partial off);
+/// the ear command sets them in the Player (Simulator::do_ear).
 struct Ear {
   std::array<bool, 2> complete{true, true};  ///< [left, right]
   std::array<bool, 2> partial{false, false};

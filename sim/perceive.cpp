@@ -20,7 +20,6 @@ void Perception::sense(Simulator& sim) {
   const std::vector<RefereeMessage> announcements = sim.take_announcements();
   // The range test of hear measures at the time of the says, before the step moved anyone.
   const std::array<Vec2, kNumPlayers>& say_pos = sim.say_positions();
-  const Ear ear;  // the defaults: (ear ...) is not implemented
 
   for (int slot = 0; slot < kNumPlayers; ++slot) {
     Percept& p = percepts_[static_cast<std::size_t>(slot)];
@@ -47,7 +46,7 @@ void Perception::sense(Simulator& sim) {
     } else {
       p.fullstate.reset();
     }
-    make_hears(sim, slot, say_pos, ear, rng, p.hears);
+    make_hears(sim, slot, say_pos, Ear{player.ear_complete, player.ear_partial}, rng, p.hears);
     if (make_see_into(sim, slot, rng, storage)) {
       p.see.emplace();
       std::swap(*p.see, storage);

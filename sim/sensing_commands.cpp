@@ -98,6 +98,30 @@ void Simulator::do_attentionto(Player& p, const Command& c) {
   ++p.count.attentionto;
 }
 
+void Simulator::do_ear(Player& p, const Command& c) {
+  // The side token reads as attentionto's; an unknown team changes nothing (rcss answers
+  // (error no team with name NAME)). Without a side both are set; without a kind, both kinds
+  // (the spec is silent on both defaults: the reading that sets what the words leave open).
+  const std::string& team = c.message;
+  const std::string& own_name = world_.team_names[static_cast<std::size_t>(side_index(p.side))];
+  const std::string& opp_name = world_.team_names[static_cast<std::size_t>(side_index(opposite(p.side)))];
+  Side side = Side::Neutral;
+  if (team.empty()) side = Side::Neutral;
+  else if (team == "our") side = p.side;
+  else if (team == "opp") side = opposite(p.side);
+  else if (team == "l" || team == "left") side = Side::Left;
+  else if (team == "r" || team == "right") side = Side::Right;
+  else if (!own_name.empty() && team == own_name) side = p.side;
+  else if (!opp_name.empty() && team == opp_name) side = opposite(p.side);
+  else return;
+  for (const Side s : {Side::Left, Side::Right}) {
+    if (side != Side::Neutral && s != side) continue;
+    const auto k = static_cast<std::size_t>(side_index(s));
+    if (c.ear_complete) p.ear_complete[k] = c.ear_on;
+    if (c.ear_partial) p.ear_partial[k] = c.ear_on;
+  }
+}
+
 void Simulator::do_change_focus(Player& p, const Command& c) {
   const double half = half_view_angle(p, model_->params.server.visible_angle);
   p.focus_dist = std::clamp(p.focus_dist + c.a, 0.0, 40.0);

@@ -193,6 +193,7 @@ void Simulator::execute(int slot, const Command& c) {
     case CommandType::AttentionTo:
     case CommandType::AttentionToOff: do_attentionto(p, c); break;
     case CommandType::ChangeFocus: do_change_focus(p, c); break;
+    case CommandType::Ear: do_ear(p, c); break;
     case CommandType::SynchSee:
       p.synch_see = true;
       p.view_high = true;

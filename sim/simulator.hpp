@@ -163,6 +163,7 @@ class Simulator {
   void do_pointto(Player& p, const Command& c);
   void do_attentionto(Player& p, const Command& c);
   void do_change_focus(Player& p, const Command& c);
+  void do_ear(Player& p, const Command& c);
 
   std::shared_ptr<const Model> model_;
   World world_;

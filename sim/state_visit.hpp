@@ -153,6 +153,8 @@ void visit_fields(V& v, T& p) {
   v.leaf("foul_count", p.foul_count);
   v.leaf("hear_capacity_our", p.hear_capacity_our);
   v.leaf("hear_capacity_opp", p.hear_capacity_opp);
+  visit(v, "ear_complete", p.ear_complete);
+  visit(v, "ear_partial", p.ear_partial);
   v.leaf("collided_ball", p.collided_ball);
   v.leaf("collided_player", p.collided_player);
   v.leaf("collided_post", p.collided_post);

@@ -102,6 +102,9 @@ struct Player {
 
   // Hearing capacities (spec §8.9).
   int hear_capacity_our = 1, hear_capacity_opp = 1;
+  // (ear ...) settings by the speaker's side [left, right]: rcss default complete on, partial off.
+  std::array<bool, 2> ear_complete{true, true};
+  std::array<bool, 2> ear_partial{false, false};
 
   // Collision flags since the last sense_body.
   bool collided_ball = false, collided_player = false, collided_post = false;

@@ -302,6 +302,31 @@ bool Scanner::parse_command(Command& c) {
     c.message.assign(team);
     return integer(c.unum) && close();
   }
+  if (name == "ear") {
+    // (ear (on|off [our|opp|l|r|left|right|TEAMNAME] [partial|p|complete|c]))
+    c.type = CommandType::Ear;
+    if (!expect('(', "expected '(' after ear")) return false;
+    const std::string_view onoff = atom();
+    if (onoff != "on" && onoff != "off") return fail("expected on or off");
+    c.ear_on = onoff == "on";
+    c.message.clear();
+    c.ear_complete = c.ear_partial = true;
+    std::string_view next = atom();
+    const auto is_kind = [](std::string_view w) { return w == "partial" || w == "p" || w == "complete" || w == "c"; };
+    if (!next.empty() && !is_kind(next)) {
+      for (const char ch : next) {
+        if (!is_name_char(ch)) return fail("bad character in team name");
+      }
+      c.message.assign(next);
+      next = atom();
+    }
+    if (!next.empty()) {
+      if (!is_kind(next)) return fail("expected partial or complete");
+      c.ear_partial = next == "partial" || next == "p";
+      c.ear_complete = !c.ear_partial;
+    }
+    return close() && close();
+  }
   if (name == "change_focus") {
     c.type = CommandType::ChangeFocus;
     return number(c.a) && number(c.b) && close();
@@ -456,6 +481,15 @@ std::string format_command(const Command& c) {
       out += ')';
       break;
     case CommandType::AttentionToOff: out += "(attentionto off)"; break;
+    case CommandType::Ear:
+      out += c.ear_on ? "(ear (on" : "(ear (off";
+      if (!c.message.empty()) {
+        out += ' ';
+        out += c.message;
+      }
+      if (c.ear_complete != c.ear_partial) out += c.ear_partial ? " partial" : " complete";
+      out += "))";
+      break;
     case CommandType::ChangeFocus:
       out += "(change_focus ";
       append_number(out, c.a);

@@ -263,7 +263,7 @@ TEST(Bench, SignatureIsStableRunToRun) {
 // value and names the old and new signatures in its message.
 TEST(Bench, SignatureIsPinned) {
   const pitch::BenchResult b = pitch::run_bench();
-  EXPECT_EQ(fmt::format("{:016x}", b.signature), "2bd9f7254c55673b");
+  EXPECT_EQ(fmt::format("{:016x}", b.signature), "a013c808e4a0044d");
   // The bench matches score, so goals and the restarts after them are in the signature.
   int goals = 0;
   for (const auto& m : b.matches) goals += m.result.score[0] + m.result.score[1];

@@ -181,7 +181,7 @@ TEST(StateHash, EveryMemberChangesTheHash) {
   const std::uint64_t h = sim::state_hash(m);
   Perturb count;
   visit(count, "state", m);
-  ASSERT_GT(count.seen, 1500);  // 22 players × ~50 members, the referees, the streams: ~1,800
+  ASSERT_GT(count.seen, 1500);  // 22 players × ~50 members, the referees, the streams: ~1,900
   for (long k = 0; k < count.seen; ++k) {
     Match changed = m;
     Perturb p;
