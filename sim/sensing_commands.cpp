@@ -73,6 +73,18 @@ void Simulator::do_pointto(Player& p, const Command& c) {
   ++p.count.pointto;
 }
 
+Side Simulator::side_of_token(const Player& p, const std::string& team) const {
+  const std::string& own_name = world_.team_names[static_cast<std::size_t>(side_index(p.side))];
+  const std::string& opp_name = world_.team_names[static_cast<std::size_t>(side_index(opposite(p.side)))];
+  if (team == "our") return p.side;
+  if (team == "opp") return opposite(p.side);
+  if (team == "l" || team == "left") return Side::Left;
+  if (team == "r" || team == "right") return Side::Right;
+  if (!own_name.empty() && team == own_name) return p.side;
+  if (!opp_name.empty() && team == opp_name) return opposite(p.side);
+  return Side::Neutral;
+}
+
 void Simulator::do_attentionto(Player& p, const Command& c) {
   if (c.type == CommandType::AttentionToOff) {
     p.attention_side = Side::Neutral;
@@ -80,16 +92,7 @@ void Simulator::do_attentionto(Player& p, const Command& c) {
     ++p.count.attentionto;
     return;
   }
-  Side side = Side::Neutral;
-  const std::string& team = c.message;
-  const std::string& own_name = world_.team_names[static_cast<std::size_t>(side_index(p.side))];
-  const std::string& opp_name = world_.team_names[static_cast<std::size_t>(side_index(opposite(p.side)))];
-  if (team == "our") side = p.side;
-  else if (team == "opp") side = opposite(p.side);
-  else if (team == "l" || team == "left") side = Side::Left;
-  else if (team == "r" || team == "right") side = Side::Right;
-  else if (!own_name.empty() && team == own_name) side = p.side;
-  else if (!opp_name.empty() && team == opp_name) side = opposite(p.side);
+  const Side side = side_of_token(p, c.message);
   if (side == Side::Neutral || c.unum < 1 || c.unum > kTeamSize) return;
   if (side == p.side && c.unum == p.unum) return;
   if (!world_.player(side, c.unum).enabled) return;
@@ -102,18 +105,8 @@ void Simulator::do_ear(Player& p, const Command& c) {
   // The side token reads as attentionto's; an unknown team changes nothing (rcss answers
   // (error no team with name NAME)). Without a side both are set; without a kind, both kinds
   // (the spec is silent on both defaults: the reading that sets what the words leave open).
-  const std::string& team = c.message;
-  const std::string& own_name = world_.team_names[static_cast<std::size_t>(side_index(p.side))];
-  const std::string& opp_name = world_.team_names[static_cast<std::size_t>(side_index(opposite(p.side)))];
-  Side side = Side::Neutral;
-  if (team.empty()) side = Side::Neutral;
-  else if (team == "our") side = p.side;
-  else if (team == "opp") side = opposite(p.side);
-  else if (team == "l" || team == "left") side = Side::Left;
-  else if (team == "r" || team == "right") side = Side::Right;
-  else if (!own_name.empty() && team == own_name) side = p.side;
-  else if (!opp_name.empty() && team == opp_name) side = opposite(p.side);
-  else return;
+  const Side side = c.message.empty() ? Side::Neutral : side_of_token(p, c.message);
+  if (!c.message.empty() && side == Side::Neutral) return;
   for (const Side s : {Side::Left, Side::Right}) {
     if (side != Side::Neutral && s != side) continue;
     const auto k = static_cast<std::size_t>(side_index(s));

@@ -164,6 +164,9 @@ class Simulator {
   void do_attentionto(Player& p, const Command& c);
   void do_change_focus(Player& p, const Command& c);
   void do_ear(Player& p, const Command& c);
+  /// The side a team token of attentionto / ear names for player p: our, opp, l, left, r,
+  /// right or a team name; Neutral when it names none.
+  Side side_of_token(const Player& p, const std::string& team) const;
 
   std::shared_ptr<const Model> model_;
   World world_;
