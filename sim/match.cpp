@@ -2,6 +2,7 @@
 #include "sim/match.hpp"
 
 #include <numeric>
+#include <span>
 
 namespace sim {
 
@@ -30,31 +31,24 @@ void Match::play_cycle(CycleDriver& driver) {
 
   // Every player decides on its own percepts; then the commands reach the server one client
   // after another, and each acts when it arrives (spec §3.2).
+  static constexpr std::array<int, kNumPlayers> kAllSlots = [] {
+    std::array<int, kNumPlayers> a{};
+    for (int i = 0; i < kNumPlayers; ++i) a[static_cast<std::size_t>(i)] = i;
+    return a;
+  }();
   const bool drawn = options_.fixed_order.empty();
-  if (drawn) {
-    for (int slot = 0; slot < kNumPlayers; ++slot) {
-      Commands& c = commands_[static_cast<std::size_t>(slot)];
-      c.clear();
-      driver.decide(*this, slot, c);
-    }
-    order_rng_.shuffle(order_.begin(), order_.end());
-  } else {
-    for (int slot : options_.fixed_order) {
-      Commands& c = commands_[static_cast<std::size_t>(slot)];
-      c.clear();
-      driver.decide(*this, slot, c);
-    }
+  const std::span<const int> deciders = drawn ? std::span<const int>(kAllSlots) : std::span<const int>(options_.fixed_order);
+  for (int slot : deciders) {
+    Commands& c = commands_[static_cast<std::size_t>(slot)];
+    c.clear();
+    driver.decide(*this, slot, c);
   }
-  const auto execute = [&](int slot) {
+  if (drawn) order_rng_.shuffle(order_.begin(), order_.end());
+  for (int slot : drawn ? std::span<const int>(order_) : deciders) {
     for (const Command& c : commands_[static_cast<std::size_t>(slot)]) {
       driver.before_execute(*this, slot, c);
       sim_.execute(slot, c);
     }
-  };
-  if (drawn) {
-    for (int slot : order_) execute(slot);
-  } else {
-    for (int slot : options_.fixed_order) execute(slot);
   }
 
   // rcss auto mode: kick off once kick_off_wait steps have passed in before_kick_off,

@@ -56,43 +56,35 @@ Simulator::Simulator(std::shared_ptr<const Model> model, std::uint64_t seed)
   movable_.reserve(kNumPlayers + 1);
 }
 
-Simulator::Simulator(const Simulator& other)
-    : model_(other.model_),
-      world_(other.world_),
-      rng_(other.rng_),
-      pending_announcements_(other.pending_announcements_),
-      said_(other.said_),
-      say_positions_(other.say_positions_),
-      forced_tackle_(other.forced_tackle_),
-      reset_pending_(other.reset_pending_),
-      types_fixed_(other.types_fixed_) {
-  // The copy's referees judge the copy: a new Core over this stadium, with the other's state.
-  if (other.referee_) {
-    referee_ = std::make_unique<Referee>(*this);
-    referee_->core().assign_state(other.referee_->core());
-  }
+Simulator::Simulator(const Simulator& other) : model_(other.model_) {
+  copy_state(other);
   movable_.reserve(kNumPlayers + 1);
 }
 
 Simulator& Simulator::operator=(const Simulator& other) {
   if (this != &other) {
-    Simulator copy(other);
-    model_ = std::move(copy.model_);
-    world_ = copy.world_;
-    rng_ = copy.rng_;
-    pending_announcements_ = std::move(copy.pending_announcements_);
-    said_ = std::move(copy.said_);
-    say_positions_ = copy.say_positions_;
-    forced_tackle_ = copy.forced_tackle_;
-    reset_pending_ = copy.reset_pending_;
-    types_fixed_ = copy.types_fixed_;
-    referee_.reset();
-    if (copy.referee_) {
-      referee_ = std::make_unique<Referee>(*this);
-      referee_->core().assign_state(copy.referee_->core());
-    }
+    model_ = other.model_;
+    copy_state(other);
   }
   return *this;
+}
+
+void Simulator::copy_state(const Simulator& other) {
+  world_ = other.world_;
+  rng_ = other.rng_;
+  pending_announcements_ = other.pending_announcements_;
+  said_ = other.said_;
+  say_positions_ = other.say_positions_;
+  forced_tackle_ = other.forced_tackle_;
+  reset_pending_ = other.reset_pending_;
+  types_fixed_ = other.types_fixed_;
+  // The copy's referees judge the copy: a Core over this stadium, with the other's state.
+  if (!other.referee_) {
+    referee_.reset();
+    return;
+  }
+  if (!referee_) referee_ = std::make_unique<Referee>(*this);
+  referee_->core().assign_state(other.referee_->core());
 }
 
 Simulator::~Simulator() = default;

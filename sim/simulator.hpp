@@ -127,11 +127,13 @@ class Simulator {
   /// (change_mode MODE).
   void trainer_change_mode(PlayMode mode) { change_mode(mode); }
 
-  /// Every member of the mutable state, for sim/state_visit.hpp (defined in sim/state_walk.hpp).
+  /// Every member of the mutable state, for sim/state_visit.hpp (defined in sim/match.hpp).
   template <class V, class Self>
   static void visit_state(V& v, Self& s);
 
  private:
+  /// Copies every piece of mutable state of `other` (the model is set by the caller).
+  void copy_state(const Simulator& other);
   void apply_legs_effect(Player& p);
   void reset_command_flags(Player& p);
   void move_objects();

@@ -140,6 +140,22 @@ TEST(Match, CopyPlaysOnExactlyAlike) {
   EXPECT_NE(sim::state_hash(a), sim::state_hash(b));
 }
 
+TEST(Match, AssignmentRestoresAState) {
+  // A planner's use: play on from a state, then go back to it by assignment.
+  Match a = new_match();
+  Chasers da;
+  play(a, da, 260);
+  const Match saved = a;
+  const Chasers saved_driver = da;
+  play(a, da, 80);
+  const std::uint64_t after = sim::state_hash(a);
+  a = saved;  // referees included: their state, judging `a`
+  EXPECT_EQ(sim::state_hash(a), sim::state_hash(saved));
+  Chasers again = saved_driver;
+  play(a, again, 80);
+  EXPECT_EQ(sim::state_hash(a), after);
+}
+
 TEST(Match, SenseDoesNotChangeWhatFollows) {
   // Sensing inside after_step (as conformance replays do) or at the start of the next cycle
   // builds the same percepts from the same state.
