@@ -6,8 +6,7 @@
 #pragma once
 #include <optional>
 
-#include "agents/chaser/own_frame.hpp"
-#include "agents/chaser/situation.hpp"
+#include "agents/chaser/views.hpp"
 #include "agents/team.hpp"
 #include "agents/world_model/world_model.hpp"
 

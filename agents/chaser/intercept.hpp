@@ -2,7 +2,7 @@
 #pragma once
 #include <optional>
 
-#include "agents/chaser/own_frame.hpp"
+#include "agents/chaser/views.hpp"
 
 namespace agents::chaser {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <optional>
 
-#include "agents/chaser/own_frame.hpp"
+#include "agents/chaser/views.hpp"
 #include "sim/command.hpp"
 
 namespace agents::chaser {

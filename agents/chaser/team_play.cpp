@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "agents/chaser/intercept.hpp"
-#include "agents/chaser/situation.hpp"
+#include "agents/chaser/views.hpp"
 #include "sim/field.hpp"
 
 namespace agents::chaser {

@@ -3,7 +3,7 @@
 // offside line is. Beliefs differ from player to player, so each rule leans toward acting:
 // two players going for the ball is better than none.
 #pragma once
-#include "agents/chaser/own_frame.hpp"
+#include "agents/chaser/views.hpp"
 
 namespace agents::chaser {
 

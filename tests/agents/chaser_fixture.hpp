@@ -11,7 +11,7 @@
 
 #include "agents/chaser/chaser_agent.hpp"
 #include "agents/chaser/formation.hpp"
-#include "agents/chaser/own_frame.hpp"
+#include "agents/world_model/own_frame.hpp"
 #include "agents/world_model/world_model.hpp"
 #include "agents/agent_input.hpp"
 #include "sim/match.hpp"
@@ -121,11 +121,11 @@ class ChaserFixture : public ::testing::Test {
 
   /// The own frame of slot `s` as a fresh world model builds it from the current input
   /// (valid until the next call).
-  const agents::chaser::OwnFrame& frame(int s) {
+  const agents::world_model::OwnFrame& frame(int s) {
     frame_input_ = input(s);
     frame_wm_ = std::make_unique<agents::world_model::WorldModel>(frame_input_.side, frame_input_.unum);
     frame_wm_->update(frame_input_);
-    frame_ = agents::chaser::make_own_frame(frame_input_, *frame_wm_);
+    frame_ = agents::world_model::make_own_frame(frame_input_, *frame_wm_);
     return frame_;
   }
 
@@ -140,7 +140,7 @@ class ChaserFixture : public ::testing::Test {
   bool dirty = true;
   agents::AgentInput frame_input_;
   std::unique_ptr<agents::world_model::WorldModel> frame_wm_;
-  agents::chaser::OwnFrame frame_;
+  agents::world_model::OwnFrame frame_;
 };
 
 }  // namespace chaser_test

@@ -1,11 +1,11 @@
-#include "agents/chaser/situation.hpp"
+#include "agents/world_model/situation.hpp"
 
 #include <gtest/gtest.h>
 
 namespace {
 
-using agents::chaser::Situation;
-using agents::chaser::situation_of;
+using agents::world_model::Situation;
+using agents::world_model::situation_of;
 using sim::PlayMode;
 using sim::Side;
 

@@ -11,7 +11,7 @@
 #include "sim/playmode.hpp"
 #include "sim/vec2.hpp"
 
-namespace agents::chaser {
+namespace agents::world_model {
 
 /// Cycles after which a player not seen since is left out of the chaser's reasoning.
 inline constexpr int kForgetCycles = 60;
@@ -71,4 +71,4 @@ struct OwnFrame {
 /// The own-frame view of what `wm` believes (`input` gives the connection facts).
 OwnFrame make_own_frame(const AgentInput& input, const world_model::WorldModel& wm);
 
-}  // namespace agents::chaser
+}  // namespace agents::world_model

@@ -1,8 +1,8 @@
-#include "agents/chaser/situation.hpp"
+#include "agents/world_model/situation.hpp"
 
 #include <string_view>
 
-namespace agents::chaser {
+namespace agents::world_model {
 namespace {
 
 using sim::PlayMode;
@@ -80,4 +80,4 @@ Situation situation_of(PlayMode mode, sim::Side side) {
 bool is_goal_kick(PlayMode mode) { return mode == PlayMode::GoalKick_Left || mode == PlayMode::GoalKick_Right; }
 bool is_kick_off(PlayMode mode) { return mode == PlayMode::KickOff_Left || mode == PlayMode::KickOff_Right; }
 
-}  // namespace agents::chaser
+}  // namespace agents::world_model

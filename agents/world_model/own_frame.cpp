@@ -1,6 +1,6 @@
-#include "agents/chaser/own_frame.hpp"
+#include "agents/world_model/own_frame.hpp"
 
-namespace agents::chaser {
+namespace agents::world_model {
 
 bool OwnFrame::kickable(const PlayerView& p) const {
   if (!p.enabled) return false;
@@ -74,4 +74,4 @@ OwnFrame make_own_frame(const AgentInput& input, const world_model::WorldModel& 
   return f;
 }
 
-}  // namespace agents::chaser
+}  // namespace agents::world_model

@@ -2,7 +2,7 @@
 #pragma once
 #include "sim/playmode.hpp"
 
-namespace agents::chaser {
+namespace agents::world_model {
 
 enum class Situation {
   BeforeKickOff,  ///< before_kick_off: players may move
@@ -25,4 +25,4 @@ bool is_goal_kick(sim::PlayMode mode);
 /// True for kick_off_l/r.
 bool is_kick_off(sim::PlayMode mode);
 
-}  // namespace agents::chaser
+}  // namespace agents::world_model
