@@ -1,6 +1,7 @@
-// A stadium for chaser scenarios: noise off, referee on, 2×11 players connected and
-// placed by the test, each with its own ChaserAgent, in a sim::Match whose cycles are
-// played as the match runner plays them (Match::play_cycle). With `fullstate` (the default) the server sends fullstate to both
+// A stadium for team scenarios: noise off, referee on, 2×11 players connected and
+// placed by the test, each with its own agent of the team under test (ChaserFixture: the
+// chaser; StadiumFixture<A> for any agent class A with a constructor from AgentSetup), in a
+// sim::Match whose cycles are played as the match runner plays them (Match::play_cycle). With `fullstate` (the default) the server sends fullstate to both
 // sides, so decisions can be checked against exact values; without it the agents see only
 // their sense_body, see and hear messages.
 #pragma once
@@ -46,14 +47,16 @@ inline const sim::Command* body_command(const sim::Commands& c) {
   return nullptr;
 }
 
-class ChaserFixture : public ::testing::Test {
+/// Where the stadium puts a player at the start: `Start(unum)` in the own frame.
+template <class AgentT, Vec2 (*Start)(int)>
+class StadiumFixture : public ::testing::Test {
  protected:
   sim::Params params = quiet_params();
   std::unique_ptr<sim::Match> match;
   sim::Simulator* sim = nullptr;  ///< the match's simulator
-  std::vector<std::unique_ptr<agents::chaser::ChaserAgent>> agents;
+  std::vector<std::unique_ptr<AgentT>> agents;
 
-  /// Builds the stadium with all 22 players connected (unum 1 goalie) at their kick-off
+  /// Builds the stadium with all 22 players connected (unum 1 goalie) at their start
   /// positions (right side mirrored), facing the opponent goal, in `mode`.
   void make(PlayMode mode = PlayMode::PlayOn) {
     match = std::make_unique<sim::Match>(sim::Simulator(params, 1), 1);
@@ -65,9 +68,9 @@ class ChaserFixture : public ::testing::Test {
       for (int unum = 1; unum <= sim::kTeamSize; ++unum) {
         sim->connect(side, unum, unum == 1);
         const double sign = side == Side::Left ? 1.0 : -1.0;
-        const Vec2 p = agents::chaser::kick_off_position(unum) * sign;
+        const Vec2 p = Start(unum) * sign;
         sim->trainer_move_player(slot(side, unum), p, side == Side::Left ? 0.0 : 180.0, Vec2{});
-        agents.push_back(std::make_unique<agents::chaser::ChaserAgent>(agents::AgentSetup{side, unum, 1}));
+        agents.push_back(std::make_unique<AgentT>(agents::AgentSetup{side, unum, 1}));
       }
     }
     // The mode change is announced: the agents hear it with their first percept.
@@ -111,8 +114,8 @@ class ChaserFixture : public ::testing::Test {
   /// percepts, the commands are executed in the drawn order, then the step.
   void cycle() {
     struct Players final : sim::CycleDriver {
-      ChaserFixture& fx;
-      explicit Players(ChaserFixture& f) : fx(f) {}
+      StadiumFixture& fx;
+      explicit Players(StadiumFixture& f) : fx(f) {}
       void decide(const sim::Match&, int s, sim::Commands& out) override { out = fx.act(s); }
     } players(*this);
     sense_if_changed();
@@ -142,5 +145,9 @@ class ChaserFixture : public ::testing::Test {
   std::unique_ptr<agents::world_model::WorldModel> frame_wm_;
   agents::world_model::OwnFrame frame_;
 };
+
+inline Vec2 chaser_start(int unum) { return agents::chaser::kick_off_position(unum); }
+
+using ChaserFixture = StadiumFixture<agents::chaser::ChaserAgent, &chaser_start>;
 
 }  // namespace chaser_test
