@@ -9,6 +9,10 @@
 namespace agents::skills {
 namespace {
 
+/// A longer kick sequence is tried in a direction only while the shorter one falls this
+/// far short of ball_speed_max (m/cycle): a kick more for less gains nothing.
+constexpr double kLongerKickGain = 0.1;
+
 /// The first cycle after the last kick in which a ball leaving `from` at `vel` is beyond a
 /// line of the pitch; `max_cycles` + 1 if not within `max_cycles`.
 int out_of_pitch_cycle(const sim::ServerParams& sp, sim::Vec2 from, sim::Vec2 vel, int max_cycles) {
@@ -25,11 +29,13 @@ int out_of_pitch_cycle(const sim::ServerParams& sp, sim::Vec2 from, sim::Vec2 ve
 
 int first_reach_cycle(const sim::ServerParams& sp, const Mover& opponent, sim::Vec2 from, sim::Vec2 vel, int delay,
                       int max_cycles) {
+  ReachTrack track(sp, opponent);
+  for (int k = 0; k < delay; ++k) track.next();
   sim::Vec2 b = from, v = vel;
   for (int k = 1; k <= max_cycles; ++k) {
     b += v;
     v *= sp.ball_decay;
-    if (reach_margin(sp, opponent, b, delay + k) <= 0.0) return k;
+    if (track.next().margin(b) <= 0.0) return k;
   }
   return max_cycles + 1;
 }
@@ -40,13 +46,16 @@ ClearPlan clear_ball(const KickArea& area, const Mover& me, const BallState& bal
   ClearPlan best;
   double best_off = 0.0;
   steps = std::max(steps, 1);
+  const KickPlanner planner(area, me, ball, opponents);
   for (int k = 0; k < steps; ++k) {
     const double off = steps == 1 ? 0.0 : -half_width + 2.0 * half_width * k / (steps - 1);
     const double dir = sim::normalize_angle(base_dir + off);
+    double shorter_speed = 0.0;
     for (int max_kicks = 1; max_kicks <= kMaxKicks; ++max_kicks) {
-      const KickPlan plan =
-          kick_to(area, me, ball, KickTarget::toward(dir), sp.ball_speed_max, opponents, max_kicks);
+      if (shorter_speed >= sp.ball_speed_max - kLongerKickGain) break;
+      const KickPlan plan = planner.plan(KickTarget::toward(dir), sp.ball_speed_max, max_kicks);
       if (plan.kicks == 0) return best;
+      shorter_speed = std::max(shorter_speed, plan.speed);
       if (plan.kicks < max_kicks) continue;  // the same plan as with fewer kicks
       // The ball leaves from where the last kick finds it, kicks - 1 cycles from now.
       const sim::Vec2 from = plan.kicks == 1 ? ball.pos : plan.via[static_cast<std::size_t>(plan.kicks - 2)];

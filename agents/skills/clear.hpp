@@ -34,11 +34,12 @@ struct ClearPlan {
 };
 
 /// Clears within `half_width` radians of `base_dir`, trying `steps` directions evenly
-/// spread and, in each, the fastest kick of one, two and three kicks; the latest first
+/// spread and, in each, the fastest kick of one, two and three kicks (a longer sequence only
+/// while the shorter falls more than 0.1 m/cycle short of ball_speed_max); the latest first
 /// interception counted from now wins, then fewer kicks, then the direction nearer
 /// `base_dir`. A ball leaving the pitch counts as lost when it crosses the line. `reach`
 /// replaces the plain estimate when given.
 ClearPlan clear_ball(const KickArea& area, const Mover& me, const BallState& ball, std::span<const Mover> opponents,
-                     double base_dir, double half_width, int steps = 37, const ReachEstimate& reach = {});
+                     double base_dir, double half_width, int steps = 19, const ReachEstimate& reach = {});
 
 }  // namespace agents::skills

@@ -32,7 +32,9 @@ struct DribblePlan {
 
 /// The kick-and-run toward `dir` (radians) that puts the ball in front of the dribbler,
 /// mid-way across its kickable area, after `dashes` full dashes (it is kickable again then,
-/// or earlier). Invalid when one kick cannot do it or the ball would touch the dribbler.
+/// or earlier). Invalid when one kick cannot do it, the ball would touch the dribbler, or
+/// it would first come within reach only at the very edge of the kickable area. The dashes
+/// are predicted at the dribbler's effort with enough stamina for full power.
 DribblePlan kick_and_run(const KickArea& area, const Mover& me, const BallState& ball, double dir, int dashes,
                          std::span<const Mover> opponents = {});
 

@@ -51,7 +51,9 @@ std::optional<sim::Command> kick_for_accel(const sim::ServerParams& sp, const si
 /// by its velocity, which decays by player_decay each step).
 sim::Vec2 drifted(const Mover& m, int cycles);
 
-/// The grid of ball places of one player type.
+/// The grid of ball places of one player type. It keeps references to `sp` and `type`,
+/// which must outlive it; it is cheap to build (a few microseconds) and immutable, so one per
+/// type can be shared by every player and thread.
 class KickArea {
  public:
   KickArea(const sim::ServerParams& sp, const sim::PlayerType& type);

@@ -41,26 +41,36 @@ double fastest_along(sim::Vec2 u, sim::Vec2 v, double accel, double speed_max) {
 double fastest_clear(sim::Vec2 u, sim::Vec2 v, double accel, double speed_max, sim::Vec2 b, sim::Vec2 kicker_after,
                      double clear_dist) {
   const double s = fastest_along(u, v, accel, speed_max);
-  return (b + u * s - kicker_after).r() >= clear_dist ? s : 0.0;
+  return (b + u * s - kicker_after).r2() >= clear_dist * clear_dist ? s : 0.0;
 }
 
 bool on_pitch(sim::Vec2 p) {
   return std::fabs(p.x) <= sim::field::kPitchHalfLength && std::fabs(p.y) <= sim::field::kPitchHalfWidth;
 }
 
+}  // namespace
+
 /// What the search knows before it looks at sequences: the kicker's centres, the places
 /// around it at cycles 1 and 2 in the caller's frame, their reach margins, and the balls
 /// the first kick can put there.
-class Search {
+class KickPlanner::Search {
  public:
-  Search(const KickArea& area, const Mover& me, const BallState& ball, const KickTarget& target,
-         std::span<const Mover> opponents)
-      : area_(area), sp_(area.sp()), me_(me), ball_(ball), target_(target) {
+  Search(const KickArea& area, const Mover& me, const BallState& ball, std::span<const Mover> opponents)
+      : area_(area), sp_(area.sp()), me_(me), ball_(ball) {
     for (int k = 0; k <= kMaxKicks; ++k) kicker_[static_cast<std::size_t>(k)] = drifted(me, k);
-    cos_ = std::cos(me.body);
-    sin_ = std::sin(me.body);
+    const double cb = std::cos(me.body), sb = std::sin(me.body);
     const std::size_t n = area.places().size();
+    rel_.resize(n);
+    max2_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const KickPlace& place = area.places()[i];
+      rel_[i] = {place.rel.x * cb - place.rel.y * sb, place.rel.x * sb + place.rel.y * cb};
+      const double m = place.max_accel * (1.0 - kIntermediateSlack);
+      max2_[i] = m * m;
+    }
+    std::vector<ReachDisc> discs(opponents.size());
     for (int c = 0; c < 2; ++c) {
+      for (std::size_t o = 0; o < opponents.size(); ++o) discs[o] = reach_disc(sp_, opponents[o], c + 1);
       Cycle& cy = cycle_[static_cast<std::size_t>(c)];
       cy.at.resize(n);
       cy.safety.assign(n, kNoOpponent);
@@ -70,7 +80,7 @@ class Search {
         const sim::Vec2 p = centre + rel(i);
         cy.at[i] = p;
         if (!on_pitch(p)) cy.usable[i] = 0;
-        for (const Mover& o : opponents) cy.safety[i] = std::min(cy.safety[i], reach_margin(sp_, o, p, c + 1));
+        for (const ReachDisc& d : discs) cy.safety[i] = std::min(cy.safety[i], d.margin(p));
       }
     }
     // The first kick: which places the ball can be put at for cycle 1, and by what velocity.
@@ -89,10 +99,7 @@ class Search {
   bool kickable() const { return kickable_; }
 
   /// The offset of place i from the kicker, in the caller's frame.
-  sim::Vec2 rel(std::size_t i) const {
-    const sim::Vec2 q = area_.places()[i].rel;
-    return {q.x * cos_ - q.y * sin_, q.x * sin_ + q.y * cos_};
-  }
+  sim::Vec2 rel(std::size_t i) const { return rel_[i]; }
 
   /// The largest push on a ball at `rel` (place `place`, or -1 for the ball's own place
   /// now) in the direction of `accel`; whether `accel` is within it.
@@ -103,6 +110,7 @@ class Search {
   }
   /// Whether an intermediate kick can push a ball at `r` (place `place`) by `accel`.
   bool push_ok(sim::Vec2 r, int place, sim::Vec2 accel) const {
+    if (area_.all_directions() && place >= 0) return accel.r2() <= max2_[static_cast<std::size_t>(place)];
     const double m = max_push(r, place, accel) * (1.0 - kIntermediateSlack);
     return accel.r2() <= m * m;
   }
@@ -140,7 +148,6 @@ class Search {
 
   const KickArea& area() const { return area_; }
   const sim::ServerParams& sp() const { return sp_; }
-  const KickTarget& target() const { return target_; }
   sim::Vec2 rel0() const { return rel0_; }
   const Mover& me() const { return me_; }
   const BallState& ball() const { return ball_; }
@@ -157,16 +164,18 @@ class Search {
   };
   const KickArea& area_;
   const sim::ServerParams& sp_;
-  const Mover& me_;
-  const BallState& ball_;
-  const KickTarget& target_;
-  double cos_ = 1.0, sin_ = 0.0;
+  const Mover me_;
+  const BallState ball_;
+  std::vector<sim::Vec2> rel_;  ///< each place's offset from the kicker, in the caller's frame
+  std::vector<double> max2_;    ///< each place's largest intermediate push, squared
   std::array<sim::Vec2, kMaxKicks + 1> kicker_{};
   std::array<Cycle, 2> cycle_;
   sim::Vec2 rel0_;
   bool kickable_ = false;
   std::vector<First> first_;
 };
+
+namespace {
 
 /// One sequence as the choice compares them.
 struct Candidate {
@@ -201,7 +210,7 @@ bool faster(const Candidate& a, const Candidate& b) {
   return a.kicks < b.kicks;
 }
 
-KickPlan to_plan(const Search& s, const Candidate& c, bool reached) {
+KickPlan to_plan(const KickPlanner::Search& s, const Candidate& c, bool reached) {
   KickPlan plan;
   plan.kicks = c.kicks;
   plan.ball_vel = c.vel;
@@ -223,10 +232,20 @@ sim::Vec2 KickTarget::unit_from(sim::Vec2 from) const {
   return d.is_zero() ? sim::Vec2{1.0, 0.0} : d.normalized(1.0);
 }
 
-KickPlan kick_to(const KickArea& area, const Mover& me, const BallState& ball, const KickTarget& target, double speed,
-                 std::span<const Mover> opponents, int max_kicks) {
-  const Search s(area, me, ball, target, opponents);
+KickPlanner::KickPlanner(const KickArea& area, const Mover& me, const BallState& ball,
+                         std::span<const Mover> opponents)
+    : search_(std::make_unique<const Search>(area, me, ball, opponents)) {}
+KickPlanner::~KickPlanner() = default;
+KickPlanner::KickPlanner(KickPlanner&&) noexcept = default;
+KickPlanner& KickPlanner::operator=(KickPlanner&&) noexcept = default;
+
+bool KickPlanner::kickable() const { return search_->kickable(); }
+
+KickPlan KickPlanner::plan(const KickTarget& target, double speed, int max_kicks) const {
+  const Search& s = *search_;
   if (!s.kickable()) return {};
+  const KickArea& area = s.area();
+  const BallState& ball = s.ball();
   const sim::ServerParams& sp = area.sp();
   const double wanted = std::clamp(speed, 0.0, sp.ball_speed_max);
   const bool possible = speed <= sp.ball_speed_max;
@@ -252,7 +271,7 @@ KickPlan kick_to(const KickArea& area, const Mover& me, const BallState& ball, c
       const sim::Vec2 push = wanted_vel - v;
       const double max_push = s.max_push(r, place, push);
       if (possible && push.r2() <= max_push * max_push * (1.0 + kTolerance) &&
-          (b + wanted_vel - kicker_after).r() >= clear_dist) {
+          (b + wanted_vel - kicker_after).r2() >= clear_dist * clear_dist) {
         c.vel = wanted_vel;
         const double slack = max_push > 0.0 ? 1.0 - push.r() / max_push : 0.0;
         c.quality = std::min(safety, kSafetyCap) + kSlackWeight * slack;
@@ -271,11 +290,12 @@ KickPlan kick_to(const KickArea& area, const Mover& me, const BallState& ball, c
   return to_plan(s, safe_enough ? shortfall_safe : shortfall_any, false);
 }
 
-std::array<double, kMaxKicks> max_kick_speeds(const KickArea& area, const Mover& me, const BallState& ball,
-                                              const KickTarget& target, std::span<const Mover> opponents) {
+std::array<double, kMaxKicks> KickPlanner::max_speeds(const KickTarget& target) const {
   std::array<double, kMaxKicks> best{};
-  const Search s(area, me, ball, target, opponents);
+  const Search& s = *search_;
   if (!s.kickable()) return best;
+  const KickArea& area = s.area();
+  const BallState& ball = s.ball();
   const double vmax = area.sp().ball_speed_max;
   const double clear_dist = area.collision_dist() + kBodyClearance;
   const sim::Vec2 fixed_dir = target.unit_from(ball.pos);  // the direction, when not a point
@@ -290,6 +310,16 @@ std::array<double, kMaxKicks> max_kick_speeds(const KickArea& area, const Mover&
     });
   }
   return best;
+}
+
+KickPlan kick_to(const KickArea& area, const Mover& me, const BallState& ball, const KickTarget& target, double speed,
+                 std::span<const Mover> opponents, int max_kicks) {
+  return KickPlanner(area, me, ball, opponents).plan(target, speed, max_kicks);
+}
+
+std::array<double, kMaxKicks> max_kick_speeds(const KickArea& area, const Mover& me, const BallState& ball,
+                                              const KickTarget& target, std::span<const Mover> opponents) {
+  return KickPlanner(area, me, ball, opponents).max_speeds(target);
 }
 
 }  // namespace agents::skills

@@ -7,6 +7,7 @@
 // meant to be made again every cycle.
 #pragma once
 #include <array>
+#include <memory>
 #include <span>
 
 #include "agents/skills/kick_area.hpp"
@@ -38,6 +39,29 @@ struct KickPlan {
   bool reached = false;            ///< speed is the requested one (false: the fastest possible instead)
   std::array<sim::Vec2, kMaxKicks - 1> via{};  ///< the ball after each kick but the last (kicks - 1 used)
   double safety = 0.0;             ///< least opponent reach margin at the via places (m; large: none near)
+};
+
+/// The part of the search that does not depend on where the ball should go (the kicker's
+/// places at the next cycles, their reach margins, the first kick's options), made once
+/// for many targets (a clear tries dozens of directions).
+class KickPlanner {
+ public:
+  /// `area` is the kicker's type and must outlive the planner.
+  KickPlanner(const KickArea& area, const Mover& me, const BallState& ball, std::span<const Mover> opponents = {});
+  ~KickPlanner();
+  KickPlanner(KickPlanner&&) noexcept;
+  KickPlanner& operator=(KickPlanner&&) noexcept;
+
+  bool kickable() const;
+  /// kick_to for this situation.
+  KickPlan plan(const KickTarget& target, double speed, int max_kicks = kMaxKicks) const;
+  /// max_kick_speeds for this situation.
+  std::array<double, kMaxKicks> max_speeds(const KickTarget& target) const;
+
+  class Search;
+
+ private:
+  std::unique_ptr<const Search> search_;
 };
 
 /// The plan that gives the ball `speed` (capped at ball_speed_max) toward `target` in the

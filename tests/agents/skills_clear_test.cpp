@@ -40,8 +40,8 @@ TEST_F(ClearTest, ClearsIntoTheGapBetweenOpponents) {
   ASSERT_GT(plan.kick.kicks, 0);
   EXPECT_GE(sim::rad2deg(plan.dir), 40.0);
   // No direction tried does better by the same estimate.
-  for (int k = -18; k <= 18; ++k) {
-    const double d = sim::deg2rad(5.0 * k);
+  for (int k = -9; k <= 9; ++k) {
+    const double d = sim::deg2rad(10.0 * k);
     const auto one = clear_ball(KickArea(sp(), *mover().type), mover(), ball(), opp, d, 0.0, 1);
     EXPECT_LE(one.free_cycles(), plan.free_cycles());
   }

@@ -1,13 +1,16 @@
 // Google Benchmarks of the ball skills' kick planning per call: KickTo over a fixed set of
 // seeded random situations (all player types, mixed speeds, with and without three
-// opponents near), the 1/2/3-kick speed limits, and building a type's KickArea.
-// Run: tools/pitch bench-micro --benchmark_filter='Kick'
+// opponents near), the 1/2/3-kick speed limits, a clear, a hold, and building a type's
+// KickArea.
+// Run: tools/pitch bench-micro --benchmark_filter='Kick|Clear|Hold'
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <random>
 #include <vector>
 
+#include "agents/skills/clear.hpp"
+#include "agents/skills/hold.hpp"
 #include "agents/skills/kick_to.hpp"
 #include "sim/player_type.hpp"
 
@@ -89,6 +92,29 @@ void BM_MaxKickSpeeds(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MaxKickSpeeds)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// A clear over 19 directions within ±90 degrees (up to 3 kicks each) with three opponents near.
+void BM_ClearBall(benchmark::State& state) {
+  const Setting setting(true);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Situation& s = setting.situations[k++ % setting.situations.size()];
+    benchmark::DoNotOptimize(agents::skills::clear_ball(*setting.areas[s.type], s.me, s.ball, s.opponents,
+                                                        s.target.dir, 0.5 * sim::kPi));
+  }
+}
+BENCHMARK(BM_ClearBall)->Unit(benchmark::kMicrosecond);
+
+// One cycle of holding the ball with three opponents near.
+void BM_HoldBall(benchmark::State& state) {
+  const Setting setting(true);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Situation& s = setting.situations[k++ % setting.situations.size()];
+    benchmark::DoNotOptimize(agents::skills::hold_ball(*setting.areas[s.type], s.me, s.ball, s.opponents));
+  }
+}
+BENCHMARK(BM_HoldBall)->Unit(benchmark::kMicrosecond);
 
 // Building one type's grid of ball places.
 void BM_KickAreaBuild(benchmark::State& state) {
