@@ -17,10 +17,18 @@ constexpr double kSafetyCap = 1.0;
 /// Value per m/cycle of the ball's leftover speed after a hold-and-turn (a slow ball is easier to keep).
 constexpr double kSpeedWeight = -0.5;
 
-double least_margin(const sim::ServerParams& sp, std::span<const Mover> opponents, sim::Vec2 b, int cycle) {
+/// The least margin of a ball at `b` out of the discs.
+double least_margin(const std::vector<ReachDisc>& discs, sim::Vec2 b) {
   double m = kNoOpponent;
-  for (const Mover& o : opponents) m = std::min(m, reach_margin(sp, o, b, cycle));
+  for (const ReachDisc& d : discs) m = std::min(m, d.margin(b));
   return m;
+}
+
+/// The opponents' reach discs `cycle` cycles from now.
+std::vector<ReachDisc> discs_at(const sim::ServerParams& sp, std::span<const Mover> opponents, int cycle) {
+  std::vector<ReachDisc> out;
+  for (const Mover& o : opponents) out.push_back(reach_disc(sp, o, cycle));
+  return out;
 }
 
 /// One step of a player dashing with push `accel` (spec §3.4: the caps, then move and decay).
@@ -80,13 +88,15 @@ DribblePlan kick_and_run(const KickArea& area, const Mover& me, const BallState&
 
   // Follow the ball until it is kickable again; it must not touch the dribbler before.
   double safety = kNoOpponent;
+  std::vector<ReachTrack> tracks;
+  for (const Mover& o : opponents) tracks.emplace_back(sp, o);
   sim::Vec2 b = ball.pos, w = v;
   for (int k = 1; k <= last; ++k) {
     b += w;
     w *= sp.ball_decay;
     const sim::Vec2 me_k = at[static_cast<std::size_t>(k)];
     const double d = (b - me_k).r();
-    safety = std::min(safety, least_margin(sp, opponents, b, k));
+    for (ReachTrack& track : tracks) safety = std::min(safety, track.next().margin(b));
     if (d < inner) return plan;
     if (d > area.kickable_dist()) continue;
     if (d > outer) return plan;  // caught only at the very edge: too risky
@@ -128,6 +138,7 @@ TurnWithBall turn_with_ball(const KickArea& area, const Mover& me, const BallSta
     return std::clamp(wanted * (1.0 + t.inertia_moment * speed), sp.minmoment, sp.maxmoment);
   };
   const sim::Vec2 p1 = drifted(me, 1), p2 = drifted(me, 2);
+  const std::vector<ReachDisc> discs1 = discs_at(sp, opponents, 1), discs2 = discs_at(sp, opponents, 2);
 
   // Turn now: the ball rolls on and must stay kickable, clear of the body.
   {
@@ -141,7 +152,7 @@ TurnWithBall turn_with_ball(const KickArea& area, const Mover& me, const BallSta
       out.body_after = world_model::turned_body(t, sp, me.body, out.turn.a, speed);
       out.cycles = 1;
       out.ball_after = b1;
-      out.safety = least_margin(sp, opponents, b1, 1);
+      out.safety = least_margin(discs1, b1);
       if (out.safety >= 0.0) return out;
     }
   }
@@ -162,7 +173,7 @@ TurnWithBall turn_with_ball(const KickArea& area, const Mover& me, const BallSta
     if (d1 < inner) continue;
     const sim::Vec2 push = w - ball.vel;
     if (push.r() > max_kick_accel(sp, t, rel0, me.body, push.th()) * (1.0 + 1e-9)) continue;
-    const double safety = std::min(least_margin(sp, opponents, b1, 1), least_margin(sp, opponents, b2, 2));
+    const double safety = std::min(least_margin(discs1, b1), least_margin(discs2, b2));
     // Strong places for the next kick, safe, with a slow ball.
     const double value = place.max_accel / sp.ball_accel_max + std::min(safety, kSafetyCap) +
                          kSpeedWeight * w.r() * sp.ball_decay * sp.ball_decay;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "agents/skills/opponent_reach.hpp"
 
@@ -43,13 +44,15 @@ HoldPlan hold_ball(const KickArea& area, const Mover& me, const BallState& ball,
   const double outer = area.kickable_dist() - kEdgeClearance;
   const double c = std::cos(me.body), s = std::sin(me.body);
   double best_value = -1e18;
+  std::vector<ReachDisc> discs;
+  for (const Mover& o : opponents) discs.push_back(reach_disc(sp, o, 1));
 
   // Values a ball at b next cycle (velocity v stored then); `kicked` says whether it needs a kick.
   const auto consider = [&](sim::Vec2 b, sim::Vec2 w, bool kicked) {
     const double d1 = (b - p1).r();
     if (d1 < inner || d1 > outer) return;
     double safety = kNoOpponent;
-    for (const Mover& o : opponents) safety = std::min(safety, reach_margin(sp, o, b, 1));
+    for (const ReachDisc& d : discs) safety = std::min(safety, d.margin(b));
     const sim::Vec2 v = w * sp.ball_decay;
     const double d2 = (b + v - p2).r();
     const bool stays = d2 >= inner && d2 <= outer;

@@ -27,21 +27,23 @@ constexpr double kTolerance = 1.0e-9;
 /// clipped and the ball lands exactly on the planned place.
 constexpr double kIntermediateSlack = 1.0e-6;
 
-/// The fastest speed s along unit `u` with |s·u − v| <= accel, capped at `speed_max`;
-/// 0 when no push of that size puts the ball on u.
+/// Speeds sampled, from ball_speed_max down, when the kick directions are limited.
+constexpr int kSpeedSamples = 32;
+/// Halvings that refine a sampled speed.
+constexpr int kSpeedRefinements = 20;
+/// Result of the fastest-speed searches when no speed along the direction is possible.
+constexpr double kNoSpeed = -1.0;
+
+/// The fastest speed s in [0, speed_max] along unit `u` with |s·u − v| <= accel (any push
+/// direction); kNoSpeed when there is none.
 double fastest_along(sim::Vec2 u, sim::Vec2 v, double accel, double speed_max) {
   const double t = u.dot(v);
   const double disc = accel * accel - v.r2() + t * t;
-  if (disc < 0.0) return 0.0;
-  return std::clamp(t + std::sqrt(disc), 0.0, speed_max);
-}
-
-/// fastest_along, or 0 when the ball kicked that fast would end the step inside the
-/// kicker (at `kicker_after`) from `b`.
-double fastest_clear(sim::Vec2 u, sim::Vec2 v, double accel, double speed_max, sim::Vec2 b, sim::Vec2 kicker_after,
-                     double clear_dist) {
-  const double s = fastest_along(u, v, accel, speed_max);
-  return (b + u * s - kicker_after).r2() >= clear_dist * clear_dist ? s : 0.0;
+  if (disc < 0.0) return kNoSpeed;
+  const double root = std::sqrt(disc);
+  const double hi = t + root, lo = t - root;
+  if (hi < 0.0 || lo > speed_max) return kNoSpeed;
+  return std::min(hi, speed_max);
 }
 
 bool on_pitch(sim::Vec2 p) {
@@ -113,6 +115,37 @@ class KickPlanner::Search {
     if (area_.all_directions() && place >= 0) return accel.r2() <= max2_[static_cast<std::size_t>(place)];
     const double m = max_push(r, place, accel) * (1.0 - kIntermediateSlack);
     return accel.r2() <= m * m;
+  }
+
+  /// The fastest first speed along `u` a last kick gives a ball at `r` (place `place`, -1
+  /// for now) moving at `v`, the ball ending the step clear of the kicker (at `kicker_after`,
+  /// from `b`); kNoSpeed when none.
+  double fastest(sim::Vec2 u, sim::Vec2 v, sim::Vec2 r, int place, sim::Vec2 b, sim::Vec2 kicker_after) const {
+    const double vmax = sp_.ball_speed_max;
+    double speed = kNoSpeed;
+    if (area_.all_directions()) {
+      speed = fastest_along(u, v, max_push(r, place, u), vmax);
+    } else {
+      // Limited directions: the pushes form sectors; the largest sampled feasible speed, refined.
+      const auto feasible = [&](double speed_try) {
+        const sim::Vec2 a = u * speed_try - v;
+        const double m = max_kick_accel(sp_, area_.type(), r, me_.body, a.th());
+        return a.r2() <= m * m;
+      };
+      const double step = vmax / kSpeedSamples;
+      for (int k = kSpeedSamples; k >= 0 && speed < 0.0; --k) {
+        if (!feasible(step * k)) continue;
+        double lo = step * k, hi = std::min(vmax, lo + step);
+        for (int h = 0; h < kSpeedRefinements && k < kSpeedSamples; ++h) {
+          const double mid = 0.5 * (lo + hi);
+          (feasible(mid) ? lo : hi) = mid;
+        }
+        speed = lo;
+      }
+    }
+    if (speed < 0.0) return kNoSpeed;
+    const double clear = area_.collision_dist() + kBodyClearance;
+    return (b + u * speed - kicker_after).r2() >= clear * clear ? speed : kNoSpeed;
   }
 
   /// Calls f(kicks, first_w, via1, via2, ball_at_last_kick, ball_vel_before_it, rel, place,
@@ -279,7 +312,9 @@ KickPlan KickPlanner::plan(const KickTarget& target, double speed, int max_kicks
         return;
       }
       if (reaching.valid) return;
-      c.vel = u * fastest_clear(u, v, s.max_push(r, place, u), sp.ball_speed_max, b, kicker_after, clear_dist);
+      const double fastest = s.fastest(u, v, r, place, b, kicker_after);
+      if (fastest < 0.0) return;
+      c.vel = u * fastest;
       if (safety >= 0.0 && faster(c, shortfall_safe)) shortfall_safe = c;
       if (faster(c, shortfall_any)) shortfall_any = c;
     });
@@ -294,11 +329,7 @@ std::array<double, kMaxKicks> KickPlanner::max_speeds(const KickTarget& target) 
   std::array<double, kMaxKicks> best{};
   const Search& s = *search_;
   if (!s.kickable()) return best;
-  const KickArea& area = s.area();
-  const BallState& ball = s.ball();
-  const double vmax = area.sp().ball_speed_max;
-  const double clear_dist = area.collision_dist() + kBodyClearance;
-  const sim::Vec2 fixed_dir = target.unit_from(ball.pos);  // the direction, when not a point
+  const sim::Vec2 fixed_dir = target.unit_from(s.ball().pos);  // the direction, when not a point
   for (int kicks = 1; kicks <= kMaxKicks; ++kicks) {
     double& out = best[static_cast<std::size_t>(kicks - 1)];
     if (kicks > 1) out = best[static_cast<std::size_t>(kicks - 2)];
@@ -306,7 +337,7 @@ std::array<double, kMaxKicks> KickPlanner::max_speeds(const KickTarget& target) 
                            sim::Vec2 kicker_after, double safety) {
       if (safety < 0.0) return;
       const sim::Vec2 u = target.is_point ? target.unit_from(b) : fixed_dir;
-      out = std::max(out, fastest_clear(u, v, s.max_push(r, place, u), vmax, b, kicker_after, clear_dist));
+      out = std::max(out, s.fastest(u, v, r, place, b, kicker_after));
     });
   }
   return best;

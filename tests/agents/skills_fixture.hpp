@@ -37,7 +37,7 @@ class SkillsFixture : public ::testing::Test {
   static constexpr int kOpponent = sim::kTeamSize;  ///< right 1
   static constexpr Vec2 kBallAside{-40.0, -30.0};    ///< where the ball waits while players are placed
 
-  SkillsFixture() {
+  explicit SkillsFixture(sim::Params params = quiet_params()) : params_(std::move(params)) {
     sim::SimulatorOptions o;
     o.referee_enabled = false;
     sim_ = std::make_unique<sim::Simulator>(params_, quiet_types(params_), 7, o);
@@ -96,7 +96,7 @@ class SkillsFixture : public ::testing::Test {
     sim_->step();
   }
 
-  sim::Params params_ = quiet_params();
+  sim::Params params_;
   std::unique_ptr<sim::Simulator> sim_;
 };
 

@@ -25,6 +25,8 @@ constexpr double kDirTolerance = 1.0;
 
 class KickToTest : public SkillsFixture {
  protected:
+  explicit KickToTest(sim::Params params = quiet_params()) : SkillsFixture(std::move(params)) {}
+
   /// A random kickable situation: type, body, kicker velocity, ball place and velocity.
   void random_situation(std::mt19937& rng) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -115,6 +117,47 @@ TEST_F(KickToTest, RandomSituationsLeaveAtTheRequestedVelocityInThePlannedKicks)
               kTrials, 100.0 * worst_speed, worst_dir, reached, by_kicks[1], by_kicks[2], by_kicks[3]);
   // Speeds up to ball_speed_max are mostly reachable within three kicks.
   EXPECT_GE(reached, kTrials * 9 / 10);
+}
+
+/// Kicks limited to ±60 degrees off the body and to positive power.
+sim::Params narrow_kick_params() {
+  sim::Params p = quiet_params();
+  p.server.minmoment = -60.0;
+  p.server.maxmoment = 60.0;
+  p.server.minpower = 0.0;
+  return p;
+}
+
+class NarrowKickTest : public KickToTest {
+ protected:
+  NarrowKickTest() : KickToTest(narrow_kick_params()) {}
+};
+
+TEST_F(NarrowKickTest, PlansHoldWhenKicksPushOnlyForward) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int reached = 0, multi = 0, planned = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    random_situation(rng);
+    const double speed = 0.3 + 2.0 * u(rng);
+    // Every push has a forward part: the ball can only be sent forward.
+    const KickTarget target = KickTarget::toward(player().body + sim::deg2rad(100.0 * u(rng) - 50.0));
+    if (kick_to(KickArea(sp(), *mover().type), mover(), ball(), target, speed).kicks == 0) continue;
+    ++planned;
+    const Outcome o = execute(target, speed);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
+    ASSERT_TRUE(o.kicked);
+    EXPECT_FALSE(o.collided);
+    EXPECT_EQ(o.used, o.planned);
+    EXPECT_LE(o.speed_err, kSpeedTolerance);
+    EXPECT_LE(o.dir_err, kDirTolerance);
+    reached += o.reached;
+    multi += o.planned > 1;
+  }
+  std::printf("narrow kicks: %d of 150 planned, requested speed reached in %d, %d plans of several kicks\n", planned,
+              reached, multi);
+  EXPECT_GE(planned, 120);
+  EXPECT_GE(multi, 30);  // the ball is brought round in front before the kick away
 }
 
 TEST_F(KickToTest, ModerateSpeedsAreAlwaysReached) {
