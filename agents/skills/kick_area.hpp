@@ -14,11 +14,13 @@
 namespace agents::skills {
 
 /// Clearance kept between the ball and the kicker's body at every place of the grid (m):
-/// the ball collides when closer than player_size + ball_size (spec §6.2).
-inline constexpr double kBodyClearance = 0.08;
+/// the ball collides when closer than player_size + ball_size (spec §6.2). With the
+/// clearance below, it keeps about 99 % of noisy multi-kick plans free of collisions and
+/// losses (tests/agents/skills_kick_test.cpp, NoisyKickTest).
+inline constexpr double kBodyClearance = 0.12;
 /// Clearance kept inside the kickable area's edge at every place of the grid (m), so that
 /// the noise of a real kick does not lose the ball.
-inline constexpr double kEdgeClearance = 0.12;
+inline constexpr double kEdgeClearance = 0.15;
 /// Number of rings of places between the two clearances.
 inline constexpr int kRings = 4;
 /// Places on the outermost ring; inner rings have proportionally fewer (10 degree steps

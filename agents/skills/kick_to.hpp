@@ -33,7 +33,7 @@ struct KickTarget {
 /// A kick sequence and what it is expected to do.
 struct KickPlan {
   int kicks = 0;                   ///< 1..kMaxKicks; 0 when the ball is not kickable (no plan)
-  sim::Command first;              ///< the kick to send this cycle
+  sim::Command first;              ///< the kick to send this cycle (unset when kicks == 0)
   sim::Vec2 ball_vel;              ///< the ball's velocity right after the last kick (before the step's decay)
   double speed = 0.0;              ///< |ball_vel|
   bool reached = false;            ///< speed is the requested one (false: the fastest possible instead)

@@ -241,3 +241,65 @@ TEST_F(KickToTest, NoPlanWhenTheBallIsNotKickable) {
 
 }  // namespace
 }  // namespace skills_test
+
+namespace skills_test {
+namespace {
+
+/// The stadium with its real noise: kick_rand of the types, ball_rand and player_rand.
+class NoisyKickTest : public SkillsFixture {
+ protected:
+  NoisyKickTest() : SkillsFixture(noisy_params()) {
+    sim::SimulatorOptions o;
+    o.referee_enabled = false;
+    sim_ = std::make_unique<sim::Simulator>(params_, sim::generate_player_types(params_, 0), 7, o);
+    sim_->connect(sim::Side::Left, 1, false);
+    sim_->connect(sim::Side::Right, 1, false);
+    sim_->trainer_change_mode(sim::PlayMode::PlayOn);
+    park_opponent();
+  }
+  static sim::Params noisy_params() {
+    sim::Params p;
+    p.player.random_seed = 12345;
+    return p;
+  }
+};
+
+TEST_F(NoisyKickTest, TheClearancesKeepTheBallThroughNoisyKicks) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  constexpr int kTrials = 300;
+  int lost = 0, collided = 0, multi = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const int type = static_cast<int>(rng() % static_cast<unsigned>(type_count()));
+    const sim::PlayerType& t = sim().types()[static_cast<std::size_t>(type)];
+    place(kKicker, type, {0.0, 0.0}, 360.0 * u(rng) - 180.0, Vec2::polar(0.3 * u(rng), 2.0 * sim::kPi * u(rng)));
+    const double near = t.player_size + sp().ball_size + 0.1;
+    const double far = t.kickable_area(sp().ball_size) - 0.1;
+    put_ball(Vec2::polar(near + (far - near) * u(rng), 2.0 * sim::kPi * u(rng)),
+             Vec2::polar(0.8 * u(rng), 2.0 * sim::kPi * u(rng)));
+    const KickArea area(sp(), t);
+    const KickTarget target = KickTarget::toward(2.0 * sim::kPi * u(rng));
+    double speed = 1.5 + 1.5 * u(rng);
+    for (int cycle = 0; cycle < 5; ++cycle) {
+      const KickPlan plan = kick_to(area, mover(), ball(), target, speed);
+      if (plan.kicks == 0) {
+        ++lost;
+        break;
+      }
+      if (cycle == 0) {
+        multi += plan.kicks > 1;
+        speed = plan.speed;
+      }
+      run(kKicker, plan.first);
+      if (player().collided_ball) ++collided;
+      if (plan.kicks == 1) break;
+    }
+  }
+  std::printf("noisy KickTo over %d situations (%d of several kicks): ball lost in %d, collisions %d\n", kTrials,
+              multi, lost, collided);
+  EXPECT_LE(lost, kTrials / 50);
+  EXPECT_LE(collided, kTrials / 50);
+}
+
+}  // namespace
+}  // namespace skills_test
