@@ -293,28 +293,34 @@ KickPlan KickPlanner::plan(const KickTarget& target, double speed, int max_kicks
     s.sequences(kicks, [&](int n, sim::Vec2 w1, sim::Vec2 via1, sim::Vec2 via2, sim::Vec2 b, sim::Vec2 v, sim::Vec2 r,
                            int place, sim::Vec2 kicker_after, double safety) {
       const sim::Vec2 u = unit(b);
-      Candidate c;
-      c.valid = true;
-      c.kicks = n;
-      c.first_w = w1;
-      c.via = {via1, via2};
-      c.safety = safety;
+      const auto candidate = [&](sim::Vec2 vel, double quality) {
+        Candidate c;
+        c.valid = true;
+        c.kicks = n;
+        c.first_w = w1;
+        c.via = {via1, via2};
+        c.safety = safety;
+        c.vel = vel;
+        c.quality = quality;
+        return c;
+      };
       // The requested velocity, if this last kick can give it without the ball hitting the kicker.
       const sim::Vec2 wanted_vel = u * wanted;
       const sim::Vec2 push = wanted_vel - v;
       const double max_push = s.max_push(r, place, push);
       if (possible && push.r2() <= max_push * max_push * (1.0 + kTolerance) &&
           (b + wanted_vel - kicker_after).r2() >= clear_dist * clear_dist) {
-        c.vel = wanted_vel;
+        // Only a safe sequence can beat a safe one, and only with as few kicks.
+        if (reaching.valid && reaching.safety >= 0.0 && (safety < 0.0 || n > reaching.kicks)) return;
         const double slack = max_push > 0.0 ? 1.0 - push.r() / max_push : 0.0;
-        c.quality = std::min(safety, kSafetyCap) + kSlackWeight * slack;
+        const Candidate c = candidate(wanted_vel, std::min(safety, kSafetyCap) + kSlackWeight * slack);
         if (better_reaching(c, reaching)) reaching = c;
         return;
       }
       if (reaching.valid) return;
       const double fastest = s.fastest(u, v, r, place, b, kicker_after);
       if (fastest < 0.0) return;
-      c.vel = u * fastest;
+      const Candidate c = candidate(u * fastest, 0.0);
       if (safety >= 0.0 && faster(c, shortfall_safe)) shortfall_safe = c;
       if (faster(c, shortfall_any)) shortfall_any = c;
     });
