@@ -239,12 +239,6 @@ TEST_F(KickToTest, NoPlanWhenTheBallIsNotKickable) {
   EXPECT_EQ(plan.kicks, 0);
 }
 
-}  // namespace
-}  // namespace skills_test
-
-namespace skills_test {
-namespace {
-
 /// The stadium with its real noise: kick_rand of the types, ball_rand and player_rand.
 class NoisyKickTest : public SkillsFixture {
  protected:
