@@ -1,5 +1,6 @@
-// KickTo (agents/skills/kick_to): plans executed in the noise-free simulator, made again
-// every cycle as an agent does, over seeded random situations and all player types.
+// KickTo (agents/skills/kick_to): plans executed in the simulator, made again every cycle
+// as an agent does, over seeded random situations and all player types: noise-free (exact
+// speed, direction and number of kicks), with limited kick directions, and with real noise.
 #include "agents/skills/kick_to.hpp"
 
 #include <algorithm>
