@@ -171,6 +171,58 @@ TEST(MatchStats, PassesCompleted) {
   EXPECT_EQ(f.right().passes, 1);
 }
 
+TEST(MatchStats, PassAttempts) {
+  Feed f;
+  f.step();
+  const auto attempts = [&f](int side) { return f.c.pass_attempts()[static_cast<std::size_t>(side)]; };
+  f.kick(L(5), {0.0, 0.0}, {1.0, 0.0});
+  f.collide(L(7));                          // completed: 1 of 1
+  EXPECT_EQ(f.left().passes, 1);
+  EXPECT_EQ(attempts(0), 1);
+  f.kick(L(7), {5.0, 0.0}, {1.0, 0.0});
+  f.collide(R(3));                          // intercepted: 1 of 2
+  EXPECT_EQ(attempts(0), 2);
+  EXPECT_EQ(f.left().passes, 1);
+  // A dribble (kicks by one player) lost to an opponent is one failed attempt.
+  f.kick(L(8), {0.0, 0.0}, {1.0, 0.0});
+  f.kick(L(8), {1.0, 0.0}, {1.0, 0.0});
+  f.kick(L(8), {2.0, 0.0}, {1.0, 0.0});
+  f.collide(R(4));
+  EXPECT_EQ(attempts(0), 3);
+  // The right team's kick goes out before anyone touches it: a failed attempt.
+  f.kick(R(4), {0.0, 30.0}, {0.0, 2.0});
+  f.mode(PlayMode::KickIn_Left);
+  EXPECT_EQ(attempts(1), 1);
+  EXPECT_EQ(f.right().passes, 0);
+  f.w.mode = PlayMode::PlayOn;
+  // Both teams touch in the step after a kick: contested, a failed attempt.
+  f.kick(L(2), {0.0, 0.0}, {1.0, 0.0});
+  f.w.at(L(3)).state |= sim::BALL_COLLIDE;
+  f.collide(R(7));
+  EXPECT_EQ(attempts(0), 4);
+  EXPECT_EQ(f.left().passes, 1);
+  // A shot is no attempt: not when it goes in, nor when the goalie saves it ...
+  f.kick(L(9), {40.0, 0.0}, {2.0, 0.0});
+  f.collide(R(1));
+  EXPECT_EQ(f.left().shots, 1);
+  EXPECT_EQ(attempts(0), 4);
+  f.kick(L(9), {40.0, 0.0}, {2.0, 0.0});
+  f.w.score[0] = 1;
+  f.mode(PlayMode::AfterGoal_Left);
+  EXPECT_EQ(attempts(0), 4);
+  // ... but it is one when a team mate receives it (then it is a completed pass too).
+  f.mode(PlayMode::PlayOn);
+  f.kick(L(9), {40.0, 0.0}, {2.0, 0.0});
+  f.collide(L(10));
+  EXPECT_EQ(f.left().passes, 2);
+  EXPECT_EQ(attempts(0), 5);
+  // The end of a half cuts a pending pass off: no attempt.
+  f.kick(L(10), {0.0, 0.0}, {0.0, 1.0});
+  f.mode(PlayMode::BeforeKickOff);
+  EXPECT_EQ(attempts(0), 5);
+  EXPECT_EQ(attempts(1), 1);
+}
+
 TEST(MatchStats, TacklesAndCatchesAreTouches) {
   Feed f;
   f.step();

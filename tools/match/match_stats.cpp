@@ -27,6 +27,17 @@ bool mode_of_family(PlayMode m, PlayMode left_variant, Side& side) {
   return false;
 }
 
+// The penalty shoot-out's modes: its kicks are not passes.
+bool in_shootout(PlayMode mode) { return mode >= PlayMode::PenaltySetup_Left && mode <= PlayMode::PenaltyScore_Right; }
+
+// A pending pass that the ball's going dead into `mode` ends as a failed attempt: not a
+// goal, not the end of a half or of the match, not the shoot-out.
+bool dead_ball_fails_pass(PlayMode mode) {
+  if (mode == PlayMode::AfterGoal_Left || mode == PlayMode::AfterGoal_Right) return false;
+  if (mode == PlayMode::BeforeKickOff || mode == PlayMode::TimeOver) return false;
+  return !in_shootout(mode);
+}
+
 }  // namespace
 
 double MatchStats::possession_share(int side_index) const {
@@ -131,6 +142,8 @@ void MatchStatsCollector::count_touches(const sim::World& world, bool ball_went_
 
   if (ball_went_dead) {
     // Out, goal, offside, foul, catch, half time: nothing pending survives.
+    if (pending_kicker_ >= 0 && !pending_is_shot_ && dead_ball_fails_pass(world.mode))
+      ++pass_attempts_[idx(world.at(pending_kicker_).side)];
     pending_kicker_ = -1;
     shot_open_ = {false, false};
     last_touch_side_ = Side::Neutral;
@@ -144,7 +157,9 @@ void MatchStatsCollector::count_touches(const sim::World& world, bool ball_went_
   // Pass resolution: the first touch by another player after a kick.
   if (pending_kicker_ >= 0 && other_than_pending) {
     const std::size_t t = idx(world.at(pending_kicker_).side);
-    if (touched[t] && !touched[1 - t]) ++stats_.team[t].passes;
+    const bool completed = touched[t] && !touched[1 - t];
+    if (completed) ++stats_.team[t].passes;
+    if ((completed || !pending_is_shot_) && !in_shootout(world.mode)) ++pass_attempts_[t];
     pending_kicker_ = -1;
   }
 
@@ -153,11 +168,13 @@ void MatchStatsCollector::count_touches(const sim::World& world, bool ball_went_
   if (kicked[0] != kicked[1] && touched[0] != touched[1]) {
     const std::size_t t = kicked[0] ? 0 : 1;
     pending_kicker_ = kicker[t];
+    pending_is_shot_ = false;
     const Side attacker = t == 0 ? Side::Left : Side::Right;
     if (world.mode == PlayMode::PlayOn &&
         heads_into_goal(world.ball.pos, world.ball.vel, ball_decay_, attacker, half_length_, goal_half_width_)) {
       ++stats_.team[t].shots;
       shot_open_[t] = true;
+      pending_is_shot_ = true;
     }
   } else if (kicked[0] || kicked[1]) {
     pending_kicker_ = -1;  // both teams at the ball in one step: contested, no pass, no shot

@@ -22,6 +22,13 @@
 //    team mate, with the ball live in between (a step that ends in a newly entered mode
 //    other than play_on cancels the pass: ball out, goal, offside, foul, catch). Touches by
 //    the kicker himself keep the pass pending; a step touched by both teams completes none.
+//  - pass attempts (not in the batch row; `pitch stats` reports them): every pending kick
+//    of the pass rule above that ends, either at the next touch by another player (a team
+//    mate alone: completed; an opponent or both teams: failed) or when the ball goes dead
+//    before that touch (out, offside, foul, a catch: failed), except a kick counted as a
+//    shot, and except when the ball goes dead by a goal, the end of a half or the
+//    shoot-out. So passes <= pass attempts. A dribble is a chain of kicks by one player:
+//    one attempt, resolved as above.
 //  - offsides: entries into offside_l / offside_r, for the team called offside.
 //  - fouls: entries into foul_charge_l / foul_charge_r, for the team that fouled.
 //  - yellow / red cards: rises of Player::yellow_cards, and red_card turning true (rcss makes
@@ -83,6 +90,8 @@ class MatchStatsCollector {
   void operator()(const sim::Simulator& sim) { observe(sim.world()); }
 
   const MatchStats& stats() const { return stats_; }
+  /// Pass attempts per side [left, right] (see the definitions above).
+  const std::array<int, 2>& pass_attempts() const { return pass_attempts_; }
 
  private:
   struct Previous {
@@ -101,6 +110,8 @@ class MatchStatsCollector {
   sim::PlayMode prev_mode_ = sim::PlayMode::BeforeKickOff;
   std::array<int, 2> prev_score_{0, 0};
   int pending_kicker_ = -1;                 ///< slot of the kick that may become a pass
+  bool pending_is_shot_ = false;            ///< that kick was counted as a shot
+  std::array<int, 2> pass_attempts_{0, 0};
   std::array<bool, 2> shot_open_{false, false};  ///< a shot counted, no touch since
   sim::Side last_touch_side_ = sim::Side::Neutral;
 };
