@@ -33,6 +33,17 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+// Every value of both samples the same: nothing to test.
+bool is_one_value(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return false;
+  const double v = a.front();
+  for (double x : a)
+    if (x != v) return false;
+  for (double x : b)
+    if (x != v) return false;
+  return true;
+}
+
 }  // namespace
 
 std::vector<Column> columns_of(const std::vector<MatchMeasures>& matches) {
@@ -103,7 +114,8 @@ Comparison compare_sets(const std::vector<MatchMeasures>& a, const std::vector<M
     l.difference = l.b.mean.mean - l.a.mean.mean;
     l.welch = welch_t_test(col.values, it->second->values);
     l.mann_whitney = mann_whitney_u(col.values, it->second->values);
-    l.tested = l.welch.defined && l.mann_whitney.defined;
+    l.constant = is_one_value(col.values, it->second->values);
+    l.tested = l.welch.defined && l.mann_whitney.defined && !l.constant;
     if (l.tested) {
       tested.push_back(c.lines.size());
       welch_p.push_back(l.welch.p);
@@ -136,6 +148,10 @@ std::string format_comparison(const Comparison& c) {
     out += fmt::format("  {:<20} {:<30} {:<30} {:>10.4g}  {:>10} {:>10}\n", l.name, interval_text(l.a),
                        interval_text(l.b), l.difference, welch, mw);
   }
+  std::vector<std::string> constant;
+  for (const ComparisonLine& l : c.lines)
+    if (l.constant) constant.push_back(fmt::format("{} ({:g})", l.name, l.a.mean.mean));
+  if (!constant.empty()) out += "  one value in every match of both sets (not tested): " + join(constant) + "\n";
   if (!c.only_one.empty()) out += "  not in both sets (not compared): " + join(c.only_one) + "\n";
   out += fmt::format("  differ at α = {} after Holm: Welch: {}; Mann–Whitney: {}\n", c.alpha, join(c.differ_welch()),
                      join(c.differ_mann_whitney()));

@@ -1,7 +1,9 @@
 // Sets of MatchMeasures by statistic: the values of each named number over the matches of a
 // set (matches without a value for it left out), the summary table of one set (means with 95 %
 // t intervals), and the comparison of two sets (both means, difference, Welch's t and
-// Mann–Whitney U p-values, Holm over the statistics at a given α).
+// Mann–Whitney U p-values, Holm over the statistics at a given α). A statistic with one
+// value in every match of both sets (e.g. no fouls at all) is shown but not tested, so it
+// does not weaken the Holm correction of the others.
 #pragma once
 #include <string>
 #include <vector>
@@ -43,7 +45,8 @@ struct ComparisonLine {
   MannWhitneyResult mann_whitney;
   double welch_holm = 1.0;  ///< Holm-adjusted over the tested statistics
   double mann_whitney_holm = 1.0;
-  bool tested = false;      ///< both sets have at least 2 values
+  bool constant = false;    ///< every value of both sets is the same (nothing to test)
+  bool tested = false;      ///< both sets have at least 2 values and not constant
 };
 
 struct Comparison {
