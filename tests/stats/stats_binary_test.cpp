@@ -118,7 +118,7 @@ TEST_F(StatsBinary, RowsInOrderDamagedLogsSkippedExitTwo) {
   EXPECT_NE(err.find(words({path("cut.rcg")}).append(":500: ")), std::string::npos) << err;
   EXPECT_NE(err.find(words({path("missing.rcg")}).append(":0: cannot open")), std::string::npos) << err;
   EXPECT_NE(err.find("(skipped)"), std::string::npos) << err;
-  EXPECT_NE(err.find("2 of 5 logs could not be read"), std::string::npos) << err;
+  EXPECT_NE(err.find("2 of 5 logs could not be read or used"), std::string::npos) << err;
   // The summary goes to stdout when the rows go to a file.
   EXPECT_NE(out.find("pitch stats: 3 matches"), std::string::npos) << out;
   EXPECT_NE(out.find("passes_attempted_l"), std::string::npos) << out;

@@ -98,7 +98,13 @@ void run_stats(const StatsArgs& args) {
     if (o.ok) {
       rows << stats_line(o.stats) << "\n" << std::flush;
       if (csv.is_open()) csv << stats_csv_row(o.stats) << "\n";
-      matches.push_back(measures_of(o.stats, Perspective{}));
+      try {
+        matches.push_back(measures_of(o.stats, Perspective{args.team}));
+      } catch (const PerspectiveError& e) {
+        ++bad;
+        progress.break_line();
+        std::cerr << "pitch stats: " << e.what() << " (left out of the summary)\n";
+      }
     } else {
       ++bad;
       progress.break_line();
@@ -119,7 +125,8 @@ void run_stats(const StatsArgs& args) {
   if (args.out.empty()) std::cerr << table;
   else std::cout << table;
   if (bad > 0) {
-    std::cerr << fmt::format("pitch stats: {} of {} logs could not be read (listed above)\n", bad, args.logs.size());
+    std::cerr << fmt::format("pitch stats: {} of {} logs could not be read or used (listed above)\n", bad,
+                             args.logs.size());
     throw CLI::RuntimeError(kExitBadInput);
   }
 }
@@ -174,7 +181,8 @@ void add_stats_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "also write the rows as CSV to this file");
   cmd->add_option("--out,-o", args->out, "write the JSON lines to this file (the summary then goes to stdout)");
   cmd->add_option("--team", args->team,
-                  "--compare: per-team statistics from this team's view (_team, _opp) instead of by side (_l, _r)");
+                  "summary and --compare: per-team statistics from this team's view (_team, _opp) instead of by\n"
+                  "side (_l, _r); with the same name on both sides, the left one");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress lines");
   cmd->callback([args] {
     if (!args->compare.empty()) run_compare(*args);
