@@ -2,7 +2,8 @@
 // own lines, read here with a plain text scan independent of the rcg reader: goals and the
 // score at the end of each half from the team lines, kick-offs from the playmode lines (and
 // the show times, which jump over the unlogged before_kick_off wait of a half), fouls,
-// offsides and corner kicks from the playmode lines. And damaged logs: file and line.
+// offsides and corner kicks from the playmode lines, yellow cards from the players' state bits
+// in the show lines. And damaged logs: file and line.
 #include "tools/stats/log_stats.hpp"
 
 #include <gtest/gtest.h>
@@ -31,12 +32,30 @@ struct LineCounts {
   int half_time_kick_offs = 0;  // a show time jump over a half boundary
   int free_kicks_after_fouls = 0;  // (indirect_)free_kick lines right after a foul_charge line
   int free_kick_lines = 0;
+  std::array<int, 2> yellow_rises{0, 0};  // players whose state gains the YELLOW_CARD bit 0x40000
 };
+
+// The STATE of every player element "((l 7) TYPE STATE ..." of a show line, by slot.
+std::array<unsigned long, 22> states_of(const std::string& show) {
+  std::array<unsigned long, 22> states{};
+  for (std::size_t at = show.find("((", 1); at != std::string::npos; at = show.find("((", at + 2)) {
+    const char side = show[at + 2];
+    if (side != 'l' && side != 'r') continue;  // the ball "((b)"
+    std::istringstream player(show.substr(at + 4, 40));
+    int unum = 0, type = 0;
+    std::string state;
+    char close = 0;
+    player >> unum >> close >> type >> state;
+    states[static_cast<std::size_t>((side == 'r' ? 11 : 0) + unum - 1)] = std::stoul(state, nullptr, 16);
+  }
+  return states;
+}
 
 LineCounts scan(const std::string& path, int half_time_cycles) {
   LineCounts c;
   std::istringstream in(pitch::testing::read_text(path));
   int last_show = -1;
+  std::array<unsigned long, 22> last_states{};
   std::string last_mode;
   for (std::string line; std::getline(in, line);) {
     std::istringstream words(line);
@@ -62,6 +81,10 @@ LineCounts scan(const std::string& path, int half_time_cycles) {
     } else if (head == "(show") {
       if (last_show >= 0 && time > last_show + 1) ++c.half_time_kick_offs;
       last_show = time;
+      const auto states = states_of(line);
+      for (std::size_t slot = 0; slot < states.size(); ++slot)
+        if ((states[slot] & 0x40000) != 0 && (last_states[slot] & 0x40000) == 0) ++c.yellow_rises[slot < 11 ? 0 : 1];
+      last_states = states;
     }
   }
   return c;
@@ -107,6 +130,11 @@ TEST(RcssLogs, FullMatchAgreesWithItsLines) {
   EXPECT_EQ(lines.free_kick_lines, 18);
   EXPECT_EQ(lines.free_kicks_after_fouls, 15);
   EXPECT_EQ(s.stats.team[0].free_kicks + s.stats.team[1].free_kicks, lines.free_kicks_after_fouls);
+  // Cards: one left player's state gains the YELLOW_CARD bit; nobody is sent off.
+  EXPECT_EQ(lines.yellow_rises, (std::array<int, 2>{1, 0}));
+  EXPECT_EQ(s.stats.team[0].yellow_cards, lines.yellow_rises[0]);
+  EXPECT_EQ(s.stats.team[1].yellow_cards, lines.yellow_rises[1]);
+  EXPECT_EQ(s.stats.team[0].red_cards + s.stats.team[1].red_cards, 0);
   // Internal consistency of the counts.
   const auto& th = s.extras.ball_third_cycles;
   EXPECT_EQ(th[0] + th[1] + th[2], s.stats.play_on_cycles);

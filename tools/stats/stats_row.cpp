@@ -11,19 +11,18 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-// The per-side counts of the batch row, in its order, and the log-only ones.
-constexpr const char* kRowCounts[] = {"passes", "offsides", "fouls", "yellow_cards", "red_cards", "corner_kicks",
-                                      "free_kicks"};
-
-int count_of(const TeamStats& t, const std::string& key) {
-  if (key == "passes") return t.passes;
-  if (key == "offsides") return t.offsides;
-  if (key == "fouls") return t.fouls;
-  if (key == "yellow_cards") return t.yellow_cards;
-  if (key == "red_cards") return t.red_cards;
-  if (key == "corner_kicks") return t.corner_kicks;
-  return t.free_kicks;
-}
+// The per-side counts of the batch row after shots and possession, in its order.
+struct Count {
+  const char* key;
+  int TeamStats::*field;
+};
+constexpr Count kRowCounts[] = {{"passes", &TeamStats::passes},
+                                {"offsides", &TeamStats::offsides},
+                                {"fouls", &TeamStats::fouls},
+                                {"yellow_cards", &TeamStats::yellow_cards},
+                                {"red_cards", &TeamStats::red_cards},
+                                {"corner_kicks", &TeamStats::corner_kicks},
+                                {"free_kicks", &TeamStats::free_kicks}};
 
 ojson completion(double v) { return std::isnan(v) ? ojson(nullptr) : ojson(v); }
 
@@ -54,7 +53,7 @@ std::string stats_line(const LogStats& s) {
   j["shots"] = {t[0].shots, t[1].shots};
   j["possession"] = {s.stats.possession_share(0), s.stats.possession_share(1)};
   j["possession_cycles"] = {t[0].possession_cycles, t[1].possession_cycles};
-  for (const char* key : kRowCounts) j[key] = {count_of(t[0], key), count_of(t[1], key)};
+  for (const Count& c : kRowCounts) j[c.key] = {t[0].*c.field, t[1].*c.field};
   j["play_on_cycles"] = s.stats.play_on_cycles;
   j["cycles"] = s.cycles;
   j["passes_attempted"] = s.pass_attempts;
@@ -83,7 +82,7 @@ std::string stats_csv_row(const LogStats& s) {
                               s.penalties ? "true" : "false");
   r += fmt::format(",{},{}", t[0].shots, t[1].shots);
   r += fmt::format(",{},{}", s.stats.possession_share(0), s.stats.possession_share(1));
-  for (const char* key : kRowCounts) r += fmt::format(",{},{}", count_of(t[0], key), count_of(t[1], key));
+  for (const Count& c : kRowCounts) r += fmt::format(",{},{}", t[0].*c.field, t[1].*c.field);
   r += fmt::format(",{},{}", s.pass_attempts[0], s.pass_attempts[1]);
   r += fmt::format(",{},{}", csv_number(s.pass_completion(0)), csv_number(s.pass_completion(1)));
   r += fmt::format(",{},{}", s.extras.kick_offs[0], s.extras.kick_offs[1]);
