@@ -128,8 +128,8 @@ TEST_F(StatsBinary, RowsInOrderDamagedLogsSkippedExitTwo) {
   for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(nlohmann::json::parse(rows[k])["log"], order[k]);
   EXPECT_EQ(lines_of(text_of(path("rows.csv"))).size(), 4u);
   // One thread: the same rows.
-  ASSERT_EQ(run_pitch(words({"stats", inputs, "--jobs 1 --out", path("rows1.jsonl")}), path("out.txt"), path("err.txt")),
-            2);
+  ASSERT_EQ(
+      run_pitch(words({"stats", inputs, "--jobs 1 --out", path("rows1.jsonl")}), path("out.txt"), path("err.txt")), 2);
   EXPECT_EQ(text_of(path("rows1.jsonl")), text_of(path("rows2.jsonl")));
 }
 
@@ -150,6 +150,22 @@ TEST_F(StatsBinary, RowsEqualTheBatchRowsAndStdoutIsJsonLines) {
   }
 }
 
+TEST_F(StatsBinary, ProgressLinesOnManyLogs) {
+  // 20 logs (one log named 20 times): not a terminal, so one line per tenth on stderr.
+  std::string twenty;
+  for (int i = 0; i < 20; ++i) twenty = words({twenty, log(0)});
+  ASSERT_EQ(run_pitch(words({"stats", twenty, "--out", path("twenty.jsonl")}), path("out.txt"), path("err.txt")), 0);
+  const std::string err = text_of(path("err.txt"));
+  int progress = 0;
+  for (const std::string& line : lines_of(err))
+    progress += line.rfind("pitch stats: ", 0) == 0 && line.find("/20 logs") != std::string::npos;
+  EXPECT_EQ(progress, 10) << err;
+  EXPECT_NE(err.find("pitch stats: 20/20 logs"), std::string::npos) << err;
+  EXPECT_EQ(lines_of(text_of(path("twenty.jsonl"))).size(), 20u);
+  ASSERT_EQ(run_pitch(words({"stats -q", twenty, "--out", path("twenty.jsonl")}), path("out.txt"), path("err.txt")), 0);
+  EXPECT_EQ(text_of(path("err.txt")), "");
+}
+
 TEST_F(StatsBinary, CompareSameSeedsFindsNoDifference) {
   ASSERT_EQ(run_pitch(words({"stats --compare", path("a.jsonl"), "--", path("same.jsonl")}), path("out.txt"),
                       path("err.txt")),
@@ -160,7 +176,8 @@ TEST_F(StatsBinary, CompareSameSeedsFindsNoDifference) {
   EXPECT_NE(out.find("Welch: none; Mann–Whitney: none"), std::string::npos) << out;
   // The logs against the batch rows of the same matches: the same, and the log-only
   // statistics are named as not compared.
-  ASSERT_EQ(run_pitch(words({"stats --compare", all_logs(), "--", path("a.jsonl")}), path("out.txt"), path("err.txt")), 0)
+  ASSERT_EQ(
+      run_pitch(words({"stats --compare", all_logs(), "--", path("a.jsonl")}), path("out.txt"), path("err.txt")), 0)
       << text_of(path("err.txt"));
   const std::string logs_vs_rows = text_of(path("out.txt"));
   EXPECT_NE(logs_vs_rows.find("Welch: none; Mann–Whitney: none"), std::string::npos) << logs_vs_rows;

@@ -121,7 +121,8 @@ void run_stats(const StatsArgs& args) {
     }
   }
   // stdout stays JSON Lines unless the rows went to --out.
-  const std::string table = format_stats_summary(summarize_columns(columns_of(matches)), static_cast<int>(matches.size()));
+  const std::string table =
+      format_stats_summary(summarize_columns(columns_of(matches)), static_cast<int>(matches.size()));
   if (args.out.empty()) std::cerr << table;
   else std::cout << table;
   if (bad > 0) {
