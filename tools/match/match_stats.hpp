@@ -25,10 +25,11 @@
 //  - pass attempts (not in the batch row; `pitch stats` reports them): every pending kick
 //    of the pass rule above that ends, either at the next touch by another player (a team
 //    mate alone: completed; an opponent or both teams: failed) or when the ball goes dead
-//    before that touch (out, offside, foul, a catch: failed), except a kick counted as a
-//    shot, and except when the ball goes dead by a goal, the end of a half or the
-//    shoot-out. So passes <= pass attempts. A dribble is a chain of kicks by one player:
-//    one attempt, resolved as above.
+//    before that touch (out, offside, foul, a catch: failed). A kick counted as a shot is
+//    an attempt only when a team mate receives it (it is then a completed pass too); a ball
+//    going dead by a goal, the end of a half or in the shoot-out ends no attempt. So
+//    passes <= pass attempts. A dribble is a chain of kicks by one player: one attempt,
+//    resolved as above.
 //  - offsides: entries into offside_l / offside_r, for the team called offside.
 //  - fouls: entries into foul_charge_l / foul_charge_r, for the team that fouled.
 //  - yellow / red cards: rises of Player::yellow_cards, and red_card turning true (rcss makes
