@@ -50,9 +50,13 @@ MatchConfig match_config_for(const BatchConfig& config, int index) {
 MatchRow play_one(const BatchConfig& config, const sim::ServerParams& sp, int index) {
   const MatchConfig m = match_config_for(config, index);
   MatchStatsCollector collector(sp);
+  PlayChecksCollector checks;
   const double cpu0 = thread_cpu_seconds();
   const double wall0 = wall_seconds();
-  const MatchResult result = run_match(m, [&collector](const sim::Simulator& s) { collector(s); });
+  const MatchResult result = run_match(m, [&collector, &checks](const sim::Simulator& s) {
+    collector(s);
+    checks(s);
+  });
   MatchRow row;
   row.wall_s = wall_seconds() - wall0;
   row.cpu_s = thread_cpu_seconds() - cpu0;
@@ -64,6 +68,8 @@ MatchRow play_one(const BatchConfig& config, const sim::ServerParams& sp, int in
   row.penalty_score = result.pen_score;
   row.penalties = result.penalties;
   row.stats = collector.stats();
+  row.pass_attempts = collector.pass_attempts();
+  row.checks = checks.checks();
   row.cycles = result.cycles;
   row.log = m.write_log ? m.log_path : std::string();
   return row;

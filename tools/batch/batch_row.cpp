@@ -147,6 +147,22 @@ MatchRow parse_row(const json& j, const Where& w, const RunInfo& run) {
   r.stats.team[0].possession_cycles = pc[0];
   r.stats.team[1].possession_cycles = pc[1];
   r.stats.play_on_cycles = get_integer(j, "play_on_cycles", w, 0, 1LL << 50);
+  // Keys added after the first format: absent in older rows (read as 0), checked when present.
+  auto optional_pair = [&](const char* key, std::array<int, 2>& out) {
+    if (j.find(key) != j.end()) out = get_count_pair(j, key, w);
+  };
+  optional_pair("pass_attempts", r.pass_attempts);
+  optional_pair("back_pass_catches", r.checks.back_pass_catches);
+  optional_pair("catch_faults", r.checks.catch_faults);
+  optional_pair("free_kick_faults", r.checks.free_kick_faults);
+  if (j.find("stuck_spells") != j.end()) r.checks.stuck_spells = static_cast<int>(get_integer(j, "stuck_spells", w, 0, 1000000000));
+  if (j.find("set_play_timeouts") != j.end())
+    r.checks.set_play_timeouts = static_cast<int>(get_integer(j, "set_play_timeouts", w, 0, 1000000000));
+  if (j.find("lowest_stamina") != j.end()) {
+    check_pair_of_numbers(j, "lowest_stamina", w);
+    const json& v = j["lowest_stamina"];
+    r.checks.lowest_stamina = {v[0].get<double>(), v[1].get<double>()};
+  }
   r.stats.team[0].goals = r.score[0];
   r.stats.team[1].goals = r.score[1];
   r.cycles = static_cast<int>(get_integer(j, "cycles", w, 0, 1000000000));
@@ -203,8 +219,8 @@ std::string run_difference(const RunInfo& a, const RunInfo& b) {
 
 bool MatchRow::same_match(const MatchRow& o) const {
   return index == o.index && seed == o.seed && teams == o.teams && a_left == o.a_left && score == o.score &&
-         penalty_score == o.penalty_score && penalties == o.penalties && stats == o.stats && cycles == o.cycles &&
-         log == o.log;
+         penalty_score == o.penalty_score && penalties == o.penalties && stats == o.stats &&
+         pass_attempts == o.pass_attempts && checks == o.checks && cycles == o.cycles && log == o.log;
 }
 
 std::string header_line(const RunInfo& run) {
@@ -243,6 +259,13 @@ std::string row_line(const MatchRow& r) {
   j["corner_kicks"] = pair(&TeamStats::corner_kicks);
   j["free_kicks"] = pair(&TeamStats::free_kicks);
   j["play_on_cycles"] = r.stats.play_on_cycles;
+  j["pass_attempts"] = r.pass_attempts;
+  j["stuck_spells"] = r.checks.stuck_spells;
+  j["set_play_timeouts"] = r.checks.set_play_timeouts;
+  j["back_pass_catches"] = r.checks.back_pass_catches;
+  j["catch_faults"] = r.checks.catch_faults;
+  j["free_kick_faults"] = r.checks.free_kick_faults;
+  j["lowest_stamina"] = r.checks.lowest_stamina;
   j["cycles"] = r.cycles;
   j["wall_s"] = r.wall_s;
   j["cpu_s"] = r.cpu_s;

@@ -10,7 +10,10 @@
 //    "score":[2,1],"penalty_score":[0,0],"penalties":false,"shots":[5,3],
 //    "possession":[0.53,0.47],"passes":[40,35],"offsides":[1,0],"fouls":[0,1],
 //    "yellow_cards":[0,1],"red_cards":[0,0],"corner_kicks":[2,1],"free_kicks":[3,4],
-//    "play_on_cycles":5210,"cycles":6000,"wall_s":0.91,"cpu_s":0.90,"log":"logs/match-00042.rcg"}
+//    "play_on_cycles":5210,"pass_attempts":[60,52],"stuck_spells":0,"set_play_timeouts":0,
+//    "back_pass_catches":[0,0],"catch_faults":[0,0],"free_kick_faults":[0,0],
+//    "lowest_stamina":[5210.4,4880.2],"cycles":6000,"wall_s":0.91,"cpu_s":0.90,"log":"logs/match-00042.rcg"}
+// The keys from pass_attempts to lowest_stamina were added later: rows without them read as 0.
 // Arrays are [left, right] (sides, not teams; a_side says where team A played).
 // "log" is present only when logs were kept. wall_s and cpu_s are measurements; they
 // never decide anything and are ignored when rows are compared.
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "tools/match/match_stats.hpp"
+#include "tools/match/play_checks.hpp"
 
 namespace pitch {
 
@@ -68,6 +72,8 @@ struct MatchRow {
   std::array<int, 2> penalty_score{0, 0};
   bool penalties = false;
   MatchStats stats;                  ///< per side; possession as cycles
+  std::array<int, 2> pass_attempts{0, 0};  ///< per side (MatchStatsCollector::pass_attempts)
+  PlayChecks checks;                 ///< stuck play, set-play timeouts, illegal actions, stamina
   int cycles = 0;
   double wall_s = 0.0;
   double cpu_s = 0.0;

@@ -192,17 +192,27 @@ BatchSummary summarize(const RunInfo& run, const std::vector<MatchRow>& rows_in)
       m.red_cards += t.red_cards;
       m.corner_kicks += t.corner_kicks;
       m.free_kicks += t.free_kicks;
+      m.pass_attempts += r->pass_attempts[side];
+      m.back_pass_catches += r->checks.back_pass_catches[side];
+      m.catch_faults += r->checks.catch_faults[side];
+      m.free_kick_faults += r->checks.free_kick_faults[side];
+      m.lowest_stamina += r->checks.lowest_stamina[side];
     }
+    s.stuck_spells += r->checks.stuck_spells;
+    s.set_play_timeouts += r->checks.set_play_timeouts;
     s.mean_cycles += r->cycles;
     s.wall_s += r->wall_s;
     s.cpu_s += r->cpu_s;
   }
   if (s.n == 0) return s;
   const double n = s.n;
-  for (TeamMeans& m : s.means)
+  for (TeamMeans& m : s.means) {
+    m.pass_completion = m.pass_attempts > 0 ? m.passes / m.pass_attempts : 0.0;
     for (double* f : {&m.goals, &m.shots, &m.possession, &m.passes, &m.offsides, &m.fouls, &m.yellow_cards,
-                      &m.red_cards, &m.corner_kicks, &m.free_kicks})
+                      &m.red_cards, &m.corner_kicks, &m.free_kicks, &m.pass_attempts, &m.back_pass_catches,
+                      &m.catch_faults, &m.free_kick_faults, &m.lowest_stamina})
       *f /= n;
+  }
   s.mean_cycles /= n;
   s.win_rate = s.wins / n;
   s.win_ci = wilson_interval(s.wins, n);
@@ -247,12 +257,20 @@ std::string format_summary(const BatchSummary& s) {
   row("shots", &TeamMeans::shots, 2);
   row("possession", &TeamMeans::possession, 3);
   row("passes completed", &TeamMeans::passes, 1);
+  row("passes attempted", &TeamMeans::pass_attempts, 1);
+  row("pass completion", &TeamMeans::pass_completion, 3);
   row("offsides", &TeamMeans::offsides, 2);
   row("fouls", &TeamMeans::fouls, 2);
   row("yellow cards", &TeamMeans::yellow_cards, 2);
   row("red cards", &TeamMeans::red_cards, 2);
   row("corner kicks", &TeamMeans::corner_kicks, 2);
   row("free kicks", &TeamMeans::free_kicks, 2);
+  row("back-pass catches", &TeamMeans::back_pass_catches, 2);
+  row("catch faults", &TeamMeans::catch_faults, 2);
+  row("free-kick faults", &TeamMeans::free_kick_faults, 2);
+  row("lowest stamina", &TeamMeans::lowest_stamina, 0);
+  o += fmt::format("  stuck play (ball still > {} cycles in play_on): {}; set plays nobody took (drop ball): {}\n",
+                   kStuckCycles, s.stuck_spells, s.set_play_timeouts);
   o += fmt::format("  cycles per match {:.1f}; measured: wall {:.1f} s, CPU {:.1f} s summed over matches\n",
                    s.mean_cycles, s.wall_s, s.cpu_s);
   return o;
@@ -280,6 +298,8 @@ std::string summary_json(const BatchSummary& s) {
   j["goal_diff_mean"] = s.goal_diff.mean;
   j["goal_diff_sd"] = s.goal_diff.sd;
   j["goal_diff_ci95"] = s.goal_diff.has_interval ? interval(s.goal_diff.ci) : ojson(nullptr);
+  j["stuck_spells"] = s.stuck_spells;
+  j["set_play_timeouts"] = s.set_play_timeouts;
   j["left_wins"] = s.left_wins;
   j["right_wins"] = s.right_wins;
   j["left_win_share"] = s.left_win_share;
@@ -291,7 +311,10 @@ std::string summary_json(const BatchSummary& s) {
         {"possession", m.possession}, {"passes", m.passes},
         {"offsides", m.offsides},     {"fouls", m.fouls},
         {"yellow_cards", m.yellow_cards}, {"red_cards", m.red_cards},
-        {"corner_kicks", m.corner_kicks}, {"free_kicks", m.free_kicks}};
+        {"corner_kicks", m.corner_kicks}, {"free_kicks", m.free_kicks},
+        {"pass_attempts", m.pass_attempts}, {"pass_completion", m.pass_completion},
+        {"back_pass_catches", m.back_pass_catches}, {"catch_faults", m.catch_faults},
+        {"free_kick_faults", m.free_kick_faults}, {"lowest_stamina", m.lowest_stamina}};
   }
   ojson hist = ojson::object();
   for (const auto& [d, c] : s.goal_diff_histogram) hist[std::to_string(d)] = c;

@@ -54,6 +54,10 @@ Outcome outcome_for_a(const MatchRow& row);
 struct TeamMeans {
   double goals = 0, shots = 0, possession = 0, passes = 0, offsides = 0, fouls = 0, yellow_cards = 0,
          red_cards = 0, corner_kicks = 0, free_kicks = 0;
+  double pass_attempts = 0;
+  double pass_completion = 0;  ///< passes completed over passes attempted, all matches together (0: none)
+  double back_pass_catches = 0, catch_faults = 0, free_kick_faults = 0;
+  double lowest_stamina = 0;   ///< mean over matches of the match's lowest team-mean stamina
 };
 
 /// The summary of a set of rows of one run.
@@ -73,6 +77,8 @@ struct BatchSummary {
   Interval left_win_share_ci;         ///< Wilson; [0, 1] when none
   std::array<TeamMeans, 2> means;     ///< [A, B]
   double mean_cycles = 0.0;
+  int stuck_spells = 0;               ///< summed over matches (PlayChecks)
+  int set_play_timeouts = 0;          ///< summed over matches
   double wall_s = 0.0;                ///< summed over matches (measured)
   double cpu_s = 0.0;                 ///< summed over matches (measured)
   std::map<int, int> goal_diff_histogram;  ///< A − B → matches
