@@ -113,6 +113,7 @@ Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerP
                                                          std::min(std::fabs(options.policy.power), sp.max_dash_power) *
                                                          type.dash_power_rate);
   const double first_drift = m.vel.r();
+  const sim::Vec2 body_unit = sim::Vec2::polar(1.0, m.body);
   for (int t = 0; t < path_len_; ++t) {
     const sim::Vec2 p = path_[static_cast<std::size_t>(t)];
     const int n = t + player.age;
@@ -121,7 +122,7 @@ Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerP
     const double gap = dist - bound_radius;
     if (gap > 0.0) {
       const double pace = std::min(type.player_speed_max,
-                                   dash_reach_rate(to.th() - m.body, sp) * accel / (1.0 - type.player_decay));
+                                   dash_reach_rate_cos(to.dot(body_unit) / dist, sp) * accel / (1.0 - type.player_decay));
       const double drift = std::max(0.0, m.vel.dot(to) / dist) / (1.0 - type.player_decay);
       const double dashing = std::min(straight.upto(n), drift + n * pace);
       const double turning = n >= 1 ? first_drift + after_turn.upto(n - 1) : 0.0;

@@ -4,10 +4,12 @@
 // its sure catch area), with the point and the plan, then the players in order of those
 // cycles, the fastest teammate and opponent, and oneself.
 //
-// A ball cycle t counts for a player when the reach model (reach.hpp) brings it there within
-// t + age cycles: the age of what is known of the player (cycles since it was seen) counts as
-// time it has already spent running. A cheap bound on how far the player can get in n cycles
-// skips the cycles it cannot make, so that the exact model runs only near the answer.
+// A ball cycle t counts for a player when the reach model (reach_by, reach.hpp) brings it
+// there within t + age cycles and keeps it there until then, holding as NavTo does: the age
+// of what is known of the player (cycles since it was seen) counts as time it has already
+// spent running. Bounds on how far the player can get in n cycles (straight on, or after a
+// turn) skip the cycles it cannot make, so that the exact model runs only near the answer.
+// The interception is executed with nav_plan_by(mover, goal, cycles) (nav_to.hpp).
 #pragma once
 #include <array>
 #include <optional>
@@ -58,7 +60,7 @@ struct Interception {
   int player = -1;            ///< index in the input
   int cycles = kUnreachable;  ///< the ball cycle at which it can have the ball
   sim::Vec2 point;            ///< the ball's place then
-  ReachGoal goal;             ///< where to go: nav_plan(mover, goal) executes the interception
+  ReachGoal goal;             ///< where to go: nav_plan_by(mover, goal, cycles) executes it
   Reach reach;                ///< the plan (its cycles ≤ cycles + age)
   bool reachable() const { return cycles != kUnreachable; }
 };

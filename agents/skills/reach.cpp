@@ -29,14 +29,20 @@ constexpr double kAheadAngle = sim::deg2rad(45.0);
 /// (the rate changes by at most 1 per radian) and the 0.25° search step in the dash's.
 constexpr double kReachRateSlack = 0.015;
 
-/// The tabulated upper bounds of dash_reach_rate for |angle| = 0°, 1°, .., 180°, for one
-/// pair of side and back dash rates (one table per thread, rebuilt when they change).
-const std::array<double, 181>& reach_rate_table(const sim::ServerParams& sp) {
-  struct Table {
-    double side = -1.0, back = -1.0;
-    std::array<double, 181> rate{};
-  };
-  thread_local Table table;
+/// Buckets of the cosine table of dash_reach_rate_cos over [−1, 1].
+constexpr int kCosBuckets = 180;
+
+/// The tabulated upper bounds of dash_reach_rate: by |angle| = 0°, 1°, .., 180°, and by the
+/// angle's cosine in kCosBuckets buckets (each the largest over the angles it holds), for
+/// one pair of side and back dash rates (one table per thread, rebuilt when they change).
+struct ReachRates {
+  double side = -1.0, back = -1.0;
+  std::array<double, 181> by_angle{};
+  std::array<double, kCosBuckets + 1> by_cos{};
+};
+
+const ReachRates& reach_rates(const sim::ServerParams& sp) {
+  thread_local ReachRates table;
   if (table.side != sp.side_dash_rate || table.back != sp.back_dash_rate) {
     table.side = sp.side_dash_rate;
     table.back = sp.back_dash_rate;
@@ -46,10 +52,28 @@ const std::array<double, 181>& reach_rate_table(const sim::ServerParams& sp) {
         const double dir = 0.25 * q;
         best = std::max(best, dash_dir_rate(dir, sp) * std::cos(sim::deg2rad(dir - a)));
       }
-      table.rate[static_cast<std::size_t>(a)] = best;
+      table.by_angle[static_cast<std::size_t>(a)] = std::min(1.0, best + kReachRateSlack);
+    }
+    // Bucket b holds cosines in [−1 + 2b/N, −1 + 2(b+1)/N]: angles from acos of its top to
+    // acos of its bottom, rounded outward to whole degrees.
+    for (int b = 0; b <= kCosBuckets; ++b) {
+      const double c_lo = std::max(-1.0, -1.0 + 2.0 * b / kCosBuckets);
+      const double c_hi = std::min(1.0, -1.0 + 2.0 * (b + 1) / kCosBuckets);
+      const int a_lo = static_cast<int>(std::floor(sim::rad2deg(std::acos(c_hi))));
+      const int a_hi = std::min(180, static_cast<int>(std::ceil(sim::rad2deg(std::acos(c_lo)))));
+      double best = 0.0;
+      for (int a = a_lo; a <= a_hi; ++a) best = std::max(best, table.by_angle[static_cast<std::size_t>(a)]);
+      table.by_cos[static_cast<std::size_t>(b)] = best;
     }
   }
-  return table.rate;
+  return table;
+}
+
+/// dash_reach_rate_cos's table lookup.
+double reach_rate_of_cos(double cosine, const sim::ServerParams& sp) {
+  const double c = std::clamp(cosine, -1.0, 1.0);
+  const auto b = static_cast<std::size_t>(std::clamp(static_cast<int>((c + 1.0) * (0.5 * kCosBuckets)), 0, kCosBuckets));
+  return reach_rates(sp).by_cos[b];
 }
 
 /// The direction vectors of a dash loop, recomputed only when the angles change.
@@ -83,12 +107,14 @@ class Axes {
 
 }  // namespace
 
+double dash_reach_rate_cos(double cosine, const sim::ServerParams& sp) { return reach_rate_of_cos(cosine, sp); }
+
 double dash_reach_rate(double angle, const sim::ServerParams& sp) {
-  const std::array<double, 181>& table = reach_rate_table(sp);
+  const std::array<double, 181>& table = reach_rates(sp).by_angle;
   const double a = std::min(180.0, std::fabs(sim::rad2deg(sim::normalize_angle(angle))));
   const auto lo = static_cast<std::size_t>(std::floor(a));
   const std::size_t hi = std::min<std::size_t>(lo + 1, 180);
-  return std::min(1.0, std::max(table[lo], table[hi]) + kReachRateSlack);
+  return std::max(table[lo], table[hi]);
 }
 
 namespace {
@@ -164,13 +190,13 @@ class Search {
   /// dash (every capped speed ≤ player_speed_max and ≤ accel/(1 − decay), spec §3.4) can
   /// cover. While dashing (the body no longer turns): the same along the line to the point,
   /// with the acceleration a dash can give along it (dash_reach_rate).
-  bool hopeless(const Mover& m, int cycles, bool dashing) const {
+  bool hopeless(const Mover& m, int cycles, bool dashing, sim::Vec2 body_unit = {}) const {
     const sim::Vec2 to = goal_.point - m.pos;
     const double dist = to.r();
     const double gap = dist - done_radius_;
     if (gap <= 0.0) return false;
     if (!dashing) return gap > m.vel.r() / (1.0 - decay_) + cycles * pace_ + kBoundSlack;
-    const double rate = dash_reach_rate(to.th() - m.body, sp_);
+    const double rate = reach_rate_of_cos(to.dot(body_unit) / dist, sp_);
     const double pace = std::min(speed_max_, rate * accel_ / (1.0 - decay_));
     const double drift = std::max(0.0, m.vel.dot(to) / dist) / (1.0 - decay_);
     return gap > drift + cycles * pace + kBoundSlack;
@@ -189,7 +215,10 @@ class Search {
   Run run(const Mover& start, Approach approach, int turns, int limit) const {
     Run r;
     const Hemisphere hemisphere = approach == Approach::TurnBack ? Hemisphere::Back : Hemisphere::Any;
-    if (limit < 1 || hopeless(start, std::max(0, limit - turns), turns == 0)) return r;
+    if (limit < 1) return r;
+    if (turns == 0 ? hopeless(start, limit, true, sim::Vec2::polar(1.0, start.body))
+                   : hopeless(start, std::max(0, limit - turns), false))
+      return r;
     Mover m = start;
     int cycle = 0;
     if (turns > 0) {
@@ -235,7 +264,7 @@ class Search {
         r.end = m;
         return r;
       }
-      if (hopeless(m, limit - cycle, true)) return r;
+      if (hopeless(m, limit - cycle, true, axes.of_body(m.body))) return r;
     }
     return r;
   }

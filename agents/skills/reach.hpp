@@ -83,6 +83,10 @@ bool goal_reached(const Mover& m, const ReachGoal& goal, const sim::ServerParams
 /// progress of a player that dashes without turning.
 double dash_reach_rate(double angle, const sim::ServerParams& sp);
 
+/// The same bound for the angle whose cosine is `cosine` (coarser near 0° and 180°; no
+/// trigonometry).
+double dash_reach_rate_cos(double cosine, const sim::ServerParams& sp);
+
 /// One dash of the plans: its power and stepped direction (degrees, relative to the body).
 struct DashStep {
   double power = 0.0;
