@@ -9,6 +9,10 @@ namespace {
 /// Below this total stamina need a dash does nothing (rcss applyDashEffect).
 constexpr double kNoDashNeed = 1.0e-5;
 
+/// A squared length below this part of a squared cap is surely below the cap, rounding
+/// included (the caps' own test takes the square root).
+constexpr double kSureBelow = 0.999;
+
 /// One leg's acceleration with stamina share `c` (rcss Leg::calcDashAccel).
 sim::Vec2 leg_accel(double power_arg, double c, double rate, double effort, double dash_power_rate,
                     sim::Vec2 unit, const sim::ServerParams& sp) {
@@ -24,9 +28,14 @@ sim::Vec2 leg_accel(double power_arg, double c, double rate, double effort, doub
 void integrate(Mover& m, sim::Vec2 accel, double body_pending, const sim::ServerParams& sp) {
   const sim::PlayerType& t = *m.type;
   if (!accel.is_zero()) {
-    if (accel.r() > sp.player_accel_max) accel = accel.normalized(sp.player_accel_max);
+    // The caps compare lengths; squares well below the cap's skip the square root.
+    const double a2 = accel.r2();
+    if (a2 >= kSureBelow * sp.player_accel_max * sp.player_accel_max && accel.r() > sp.player_accel_max)
+      accel = accel.normalized(sp.player_accel_max);
     m.vel += accel;
-    if (m.vel.r() > t.player_speed_max) m.vel = m.vel.normalized(t.player_speed_max);
+    const double v2 = m.vel.r2();
+    if (v2 >= kSureBelow * t.player_speed_max * t.player_speed_max && m.vel.r() > t.player_speed_max)
+      m.vel = m.vel.normalized(t.player_speed_max);
   }
   m.body = body_pending;
   m.pos += m.vel;
@@ -95,7 +104,7 @@ void dash(Mover& m, double power_arg, double dir_deg, sim::Vec2 unit, sim::Vec2 
           const sim::ServerParams& sp) {
   const sim::PlayerType& t = *m.type;
   const double power = std::clamp(power_arg, sp.min_dash_power, sp.max_dash_power);
-  const double dir = dash_direction(dir_deg, sp);
+  const double dir = dir_deg;  // stepped by the caller
   // Both legs hold the same command; the arithmetic follows the server's two-leg form.
   const double c = power < 0.0 ? -power : power * 0.5;
   sim::Vec2 accel{0.0, 0.0};
@@ -103,14 +112,21 @@ void dash(Mover& m, double power_arg, double dir_deg, sim::Vec2 unit, sim::Vec2 
   if (c + c >= kNoDashNeed) {
     const double used = std::min(c + c, m.stamina + t.extra_stamina);
     const double cl = used * c / (c + c);
-    const double cr = used * c / (cl + c);
     const double rate = dash_dir_rate(dir, sp);
     const sim::Vec2 v_l = m.vel + leg_accel(power, cl, rate, m.effort, t.dash_power_rate, unit, sp);
-    const sim::Vec2 v_r = m.vel + leg_accel(power, cr, rate, m.effort, t.dash_power_rate, unit, sp);
-    accel = (v_l + v_r) / 2.0 - m.vel;
-    // Unequal leg shares (a short stamina) turn the body, as in the server.
-    const double omega = (v_l.dot(body_unit) - v_r.dot(body_unit)) / (2.0 * t.player_size);
-    pending = sim::normalize_angle(m.body + omega);
+    if (cl == c) {
+      // Equal shares (the right one is then the same quotient): the server's mean of the two
+      // legs is v_l itself, and the body does not turn (normalize_angle(body + 0) = body).
+      accel = v_l - m.vel;
+      pending = sim::normalize_angle(m.body);
+    } else {
+      const double cr = used * c / (cl + c);
+      const sim::Vec2 v_r = m.vel + leg_accel(power, cr, rate, m.effort, t.dash_power_rate, unit, sp);
+      accel = (v_l + v_r) / 2.0 - m.vel;
+      // Unequal leg shares (a short stamina) turn the body, as in the server.
+      const double omega = (v_l.dot(body_unit) - v_r.dot(body_unit)) / (2.0 * t.player_size);
+      pending = sim::normalize_angle(m.body + omega);
+    }
     m.stamina = std::max(0.0, m.stamina - used);
   }
   integrate(m, accel, pending, sp);

@@ -33,9 +33,10 @@ void turn(Mover& m, double moment, const sim::ServerParams& sp);
 /// One cycle after (dash power dir), the classic form (both legs alike).
 void dash(Mover& m, double power, double dir_deg, const sim::ServerParams& sp);
 
-/// The same with the direction vectors given: `unit` = polar(1, normalize_angle(body +
-/// dir°)) for the stepped direction, `body_unit` = polar(1, body) (the same vector when the
-/// two angles are equal, as the server takes it). Saves the trigonometry in loops.
+/// The same with the direction already stepped (dash_direction) and its vectors given:
+/// `unit` = polar(1, normalize_angle(body + dir°)), `body_unit` = polar(1, body) (the same
+/// vector when the two angles are equal, as the server takes it). Saves the trigonometry
+/// in loops.
 void dash(Mover& m, double power, double dir_deg, sim::Vec2 unit, sim::Vec2 body_unit, const sim::ServerParams& sp);
 
 }  // namespace agents::skills

@@ -1,6 +1,7 @@
 #include "agents/skills/intercept_table.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "agents/skills/body_physics.hpp"
@@ -13,6 +14,9 @@ namespace {
 
 /// Slack (m) of the distance bound, against rounding.
 constexpr double kBoundSlack = 1.0e-6;
+
+/// Cycles whose acceleration bound a RangeBound keeps for the bounds along a line.
+constexpr int kRecordedCycles = 256;
 
 /// Effort (in effort_inc steps) a plan of the reach model may have beyond a player that
 /// dashes at full capped power from the start: its rest cycles (turns, at most kMaxTurns)
@@ -36,6 +40,25 @@ class RangeBound {
     return covered_;
   }
 
+  /// The same along one line, `along` the projection of the velocity on it: with the
+  /// accelerations of upto (times `rate`, the most of them a dash gives along the line),
+  /// after `coasting` cycles without any. Only for n + coasting within kRecordedCycles
+  /// (upto(n) called before); beyond it the isotropic bound.
+  double upto_along(int n, double along, double rate, int coasting) {
+    if (n + coasting > kRecordedCycles) return upto(n + coasting);
+    const sim::PlayerType& t = *m_.type;
+    double p = along;
+    double covered = 0.0;
+    for (int i = 0; i < n + coasting; ++i) {
+      const double a = i < coasting ? 0.0 : rate * accel_[static_cast<std::size_t>(i - coasting)];
+      // The capped speed along the line: at most the speed cap, never below 0 when capped.
+      const double v = std::max(p, std::min(t.player_speed_max, std::max(0.0, p + a)));
+      covered += v;
+      p = v * t.player_decay;
+    }
+    return covered;
+  }
+
  private:
   void step() {
     const sim::PlayerType& t = *m_.type;
@@ -46,6 +69,7 @@ class RangeBound {
       accel = std::min(sp_.player_accel_max, effort * power * t.dash_power_rate);
       m_.stamina = std::max(0.0, m_.stamina - std::min(power, m_.stamina + t.extra_stamina));
     }
+    if (cycles_ < kRecordedCycles) accel_[static_cast<std::size_t>(cycles_)] = accel;
     const double v = std::max(speed_, std::min(t.player_speed_max, speed_ + accel));
     covered_ += v;
     speed_ = v * t.player_decay;
@@ -60,6 +84,7 @@ class RangeBound {
   double effort_top_;
   double covered_ = 0.0;
   int cycles_ = 0;
+  std::array<double, kRecordedCycles> accel_{};  ///< the acceleration bound of each cycle
 };
 
 }  // namespace
@@ -127,6 +152,12 @@ Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerP
       const double dashing = std::min(straight.upto(n), drift + n * pace);
       const double turning = n >= 1 ? first_drift + after_turn.upto(n - 1) : 0.0;
       if (gap > std::max(dashing, turning) + kBoundSlack) continue;
+      // Closer: the same along the line to the point (the start velocity may point away).
+      const double along = m.vel.dot(to) / dist;
+      const double rate = dash_reach_rate_cos(to.dot(body_unit) / dist, sp);
+      const double dashing_along = straight.upto_along(n, along, rate, 0);
+      const double turning_along = n >= 1 ? after_turn.upto_along(n - 1, along, 1.0, 1) : 0.0;
+      if (gap > std::max(dashing_along, turning_along) + kBoundSlack) continue;
     }
     const ReachGoal goal = goal_at(p);
     const Reach r = reach_by(m, goal, n, sp, options.policy);

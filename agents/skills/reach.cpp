@@ -18,12 +18,13 @@ constexpr double kStraightLineFraction = 0.5;
 constexpr double kAimTolerance = 1.0e-6;
 /// Slack (m) of the distance bound that abandons a plan, against rounding.
 constexpr double kBoundSlack = 1.0e-6;
+/// Dash cycles between two tests of a plan's bound (each test costs about a cycle's work).
+constexpr int kBoundEvery = 4;
 /// The most turns of any plan (DashPolicy::max_turns beyond it are not tried).
 constexpr int kMaxPlanTurns = kMaxTurns;
-/// A point this near (m), or this far off the body line at most (rad), is tried straight
-/// on first, before the turns.
+/// A point this near (m), or one the body line passes close to, is tried straight on
+/// first, before the turns.
 constexpr double kNearPoint = 3.0;
-constexpr double kAheadAngle = sim::deg2rad(45.0);
 
 /// Added to the tabulated dash reach rate: covers the 1° table step in the point's direction
 /// (the rate changes by at most 1 per radian) and the 0.25° search step in the dash's.
@@ -134,9 +135,9 @@ DashMove choose_dash(const Mover& m, sim::Vec2 point, double radius, Hemisphere 
   const bool straight = std::fabs(side) <= radius * kStraightLineFraction;
   double dir;
   if (straight && along >= 0.0 && hemisphere == Hemisphere::Any) {
-    dir = 0.0;
+    dir = dash_direction(0.0, sp);
   } else if (straight && along < 0.0 && policy.back) {
-    dir = 180.0;
+    dir = dash_direction(180.0, sp);
   } else {
     double want = sim::rad2deg(sim::normalize_angle(to.th() - m.body));
     if (!policy.omni) {
@@ -264,7 +265,7 @@ class Search {
         r.end = m;
         return r;
       }
-      if (hopeless(m, limit - cycle, true, axes.of_body(m.body))) return r;
+      if (cycle % kBoundEvery == 0 && hopeless(m, limit - cycle, true, axes.of_body(m.body))) return r;
     }
     return r;
   }
@@ -300,12 +301,14 @@ struct PlanId {
   int turns;
 };
 
-/// The plans to try, the likely fastest first: straight on when the point lies ahead or
-/// near, else the turn first (the order only saves work: ties still go to the listed order).
+/// The plans to try, the likely fastest first: straight on when the point lies on the body
+/// line or near, else the turn first (the order only saves work: ties still go to the listed order).
 int plan_order(const Mover& m, const ReachGoal& goal, const DashPolicy& policy, PlanId* out) {
+  // Ahead: the body line passes within the straight dash's tolerance of the point.
   const sim::Vec2 to = goal.point - (m.pos + m.vel);
+  const sim::Vec2 u = sim::Vec2::polar(1.0, m.body);
   const bool ahead = to.r2() <= kNearPoint * kNearPoint ||
-                     std::fabs(sim::normalize_angle(to.th() - m.body)) <= kAheadAngle;
+                     (u.dot(to) > 0.0 && std::fabs(u.x * to.y - u.y * to.x) <= goal.radius * kStraightLineFraction);
   const int max_turns = std::min(policy.max_turns, kMaxPlanTurns);
   int n = 0;
   if (ahead) out[n++] = {Approach::Dash, 0};
