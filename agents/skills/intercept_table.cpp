@@ -139,8 +139,11 @@ Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerP
                                                          type.dash_power_rate);
   const double first_drift = m.vel.r();
   const sim::Vec2 body_unit = sim::Vec2::polar(1.0, m.body);
-  for (int t = 0; t < path_len_; ++t) {
-    const sim::Vec2 p = path_[static_cast<std::size_t>(t)];
+  if (path_len_ == 0) return {};
+  // Past the path the ball lies still at its last point (unless the path left the pitch).
+  const int last = path_len_ - 1 + (path_leaves_pitch_ ? 0 : kReachHorizon);
+  for (int t = 0; t <= last; ++t) {
+    const sim::Vec2 p = path_[static_cast<std::size_t>(std::min(t, path_len_ - 1))];
     const int n = t + player.age;
     const sim::Vec2 to = p - m.pos;
     const double dist = to.r();
@@ -163,13 +166,7 @@ Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerP
     const Reach r = reach_by(m, goal, n, sp, options.policy);
     if (r.reachable()) return found(t, p, goal, r);
   }
-  if (path_leaves_pitch_ || path_len_ == 0) return {};
-  // Past the path the ball lies still at its last point.
-  const sim::Vec2 rest = path_[static_cast<std::size_t>(path_len_ - 1)];
-  const ReachGoal goal = goal_at(rest);
-  const Reach r = reach(m, goal, sp, options.policy, kReachHorizon + player.age);
-  if (!r.reachable()) return {};
-  return found(std::max(path_len_, r.cycles - player.age), rest, goal, r);
+  return {};
 }
 
 void InterceptTable::build(const BallState& ball, std::span<const TablePlayer> players, const sim::ServerParams& sp,

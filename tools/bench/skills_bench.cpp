@@ -1,7 +1,8 @@
 // Google Benchmarks of the movement skills (agents/skills): the interception table for 22
-// players (reported per player), one reach search, one NavTo command. Random but seeded
-// situations: players anywhere, moving, partly tired, all 18 player types; the ball within
-// 25 m of the middle, rolling at up to 3 m/cycle.
+// players (reported per player; players anywhere on the pitch, or all within 20 m of the
+// ball), one reach search, one NavTo command. Random but seeded situations: players moving,
+// partly tired, all 18 player types; the ball within 25 m of the middle, rolling at up to
+// 3 m/cycle.
 // Run: build/tools/pitch_benchmarks --benchmark_filter=Skills
 #include <benchmark/benchmark.h>
 
@@ -27,7 +28,8 @@ struct Situation {
 struct Bench {
   sim::Params params;
   std::vector<sim::PlayerType> types = sim::generate_player_types(params, 2026);
-  std::vector<Situation> situations;
+  std::vector<Situation> situations;       ///< players anywhere on the pitch
+  std::vector<Situation> near_situations;  ///< the same players within 20 m of the ball
 
   Bench() {
     std::mt19937 rng(7);
@@ -53,7 +55,10 @@ struct Bench {
           p.catch_zone = agents::skills::CatchZone{{k == 0 ? -52.5 : 36.0, -20.16}, {k == 0 ? -36.0 : 52.5, 20.16}};
         s.players.push_back(p);
       }
+      Situation near = s;
+      for (agents::skills::TablePlayer& p : near.players) p.mover.pos = s.ball.pos + polar(20.0);
       situations.push_back(std::move(s));
+      near_situations.push_back(std::move(near));
     }
   }
 };
@@ -63,12 +68,12 @@ const Bench& bench() {
   return b;
 }
 
-void BM_SkillsInterceptTable(benchmark::State& state) {
+void table_benchmark(benchmark::State& state, const std::vector<Situation>& situations) {
   const Bench& b = bench();
   agents::skills::InterceptTable table;
   std::size_t i = 0;
   for (auto _ : state) {
-    const Situation& s = b.situations[i++ % b.situations.size()];
+    const Situation& s = situations[i++ % situations.size()];
     table.build(s.ball, s.players, b.params.server);
     benchmark::DoNotOptimize(table.ordered().data());
   }
@@ -76,7 +81,12 @@ void BM_SkillsInterceptTable(benchmark::State& state) {
                                                     benchmark::Counter::kIsIterationInvariantRate |
                                                         benchmark::Counter::kInvert);
 }
+
+void BM_SkillsInterceptTable(benchmark::State& state) { table_benchmark(state, bench().situations); }
 BENCHMARK(BM_SkillsInterceptTable)->Unit(benchmark::kMicrosecond);
+
+void BM_SkillsInterceptTableNear(benchmark::State& state) { table_benchmark(state, bench().near_situations); }
+BENCHMARK(BM_SkillsInterceptTableNear)->Unit(benchmark::kMicrosecond);
 
 void BM_SkillsReach(benchmark::State& state) {
   const Bench& b = bench();
