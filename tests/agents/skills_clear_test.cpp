@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "tests/agents/skills_fixture.hpp"
+#include "tests/agents/ball_skills_fixture.hpp"
 
-namespace skills_test {
+namespace ball_skills_test {
 namespace {
 
 using agents::skills::clear_ball;
@@ -94,4 +94,4 @@ TEST_F(ClearTest, AGivenEstimateReplacesThePlainOne) {
 }
 
 }  // namespace
-}  // namespace skills_test
+}  // namespace ball_skills_test

@@ -9,9 +9,9 @@
 
 #include "agents/skills/hold.hpp"
 #include "agents/skills/kick_to.hpp"
-#include "tests/agents/skills_fixture.hpp"
+#include "tests/agents/ball_skills_fixture.hpp"
 
-namespace skills_test {
+namespace ball_skills_test {
 namespace {
 
 using agents::skills::best_kick_and_run;
@@ -184,4 +184,4 @@ TEST_F(DribbleTest, HoldKeepsTheBallLongerFromAChasingOpponentThanStoppingIt) {
 }
 
 }  // namespace
-}  // namespace skills_test
+}  // namespace ball_skills_test

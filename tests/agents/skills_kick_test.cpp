@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <random>
 
-#include "tests/agents/skills_fixture.hpp"
+#include "tests/agents/ball_skills_fixture.hpp"
 
-namespace skills_test {
+namespace ball_skills_test {
 namespace {
 
 using agents::skills::KickArea;
@@ -297,4 +297,4 @@ TEST_F(NoisyKickTest, TheClearancesKeepTheBallThroughNoisyKicks) {
 }
 
 }  // namespace
-}  // namespace skills_test
+}  // namespace ball_skills_test

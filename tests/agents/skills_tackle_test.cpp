@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "tests/agents/skills_fixture.hpp"
+#include "tests/agents/ball_skills_fixture.hpp"
 
-namespace skills_test {
+namespace ball_skills_test {
 namespace {
 
 using agents::skills::foul_applies;
@@ -171,4 +171,4 @@ TEST(FoulRisk, SecondYellowIsRed) {
 }
 
 }  // namespace
-}  // namespace skills_test
+}  // namespace ball_skills_test

@@ -10,7 +10,7 @@
 #include "agents/skills/mover.hpp"
 #include "sim/simulator.hpp"
 
-namespace skills_test {
+namespace ball_skills_test {
 
 using sim::Vec2;
 
@@ -100,4 +100,4 @@ class SkillsFixture : public ::testing::Test {
   std::unique_ptr<sim::Simulator> sim_;
 };
 
-}  // namespace skills_test
+}  // namespace ball_skills_test
