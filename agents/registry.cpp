@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "agents/chaser/chaser_team.hpp"
+#include "agents/rules/rules_team.hpp"
 
 namespace agents {
 namespace {
@@ -15,6 +16,7 @@ using Factory = std::function<std::unique_ptr<Team>()>;
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> rows = {
       {"chaser", [] { return std::make_unique<chaser::ChaserTeam>(); }},
+      {"rules", [] { return std::make_unique<rules::RulesTeam>(); }},
   };
   return rows;
 }

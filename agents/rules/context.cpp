@@ -1,0 +1,284 @@
+#include "agents/rules/context.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agents/skills/catch_area.hpp"
+#include "agents/skills/clear.hpp"
+#include "agents/skills/dribble.hpp"
+#include "agents/skills/hold.hpp"
+#include "agents/skills/kick_to.hpp"
+#include "agents/skills/nav_to.hpp"
+#include "agents/skills/stamina_budget.hpp"
+#include "agents/team_play/set_play.hpp"
+#include "sim/field.hpp"
+
+namespace agents::rules {
+namespace {
+
+namespace field = sim::field;
+
+constexpr int kOpponentBase = sim::kTeamSize;
+/// Opponents unseen for longer than this are left out of the kick skills' safety checks.
+constexpr int kOpponentMaxAge = 10;
+/// At most this many of an opponent's unseen cycles count as time it has spent running (each
+/// adds a cycle's run in every direction: the full age would make a stale opponent reach all).
+constexpr int kOpponentAgeCap = 2;
+/// Beyond this distance a positioning run faces its point and dashes straight (the exact
+/// reach model plans the last metres), turning only when more than the tolerance off.
+constexpr double kFarRunDistance = 8.0;
+constexpr double kFarRunToleranceDeg = 12.0;
+/// A dribble turns the body with the ball first when its direction is this far off the body.
+constexpr double kDribbleTurnDeg = 25.0;
+/// Clears go within this angle of the direction of the opponent's penalty spot.
+constexpr double kClearHalfWidthDeg = 75.0;
+
+const skills::Interception kNone{};
+
+skills::Mover mover_of(const PlayerView& p) {
+  skills::Mover m;
+  m.pos = p.pos;
+  m.vel = p.vel;
+  m.body = p.body;
+  m.type = p.type;
+  m.stamina = p.stamina;
+  m.effort = p.effort;
+  m.recovery = p.recovery;
+  m.goalie = p.goalie;
+  return m;
+}
+
+// The penalty area a goalie may catch in (own frame): ours for our goalie, theirs for theirs.
+skills::CatchZone penalty_zone(bool ours) {
+  const double front = field::kPenaltyAreaFrontX, back = field::kPitchHalfLength, half = field::kPenaltyAreaHalfWidth;
+  if (ours) return {{-back, -half}, {-front, half}};
+  return {{front, -half}, {back, half}};
+}
+
+}  // namespace
+
+Context::Context(const OwnFrame& frame, const Memory& mem, const skills::KickArea& area)
+    : f(frame), memory(mem), area_(area) {
+  single_kick_ = world_model::situation_of(f.mode(), f.side) == Situation::OurSetPlay;
+  table_index_.fill(-1);
+  players_.reserve(2 * sim::kTeamSize);
+  for (int i = 0; i < 2 * sim::kTeamSize; ++i) {
+    const bool mate = i < kOpponentBase;
+    const PlayerView& p = mate ? f.mates[static_cast<std::size_t>(i)] : f.opps[static_cast<std::size_t>(i - kOpponentBase)];
+    movers_[static_cast<std::size_t>(i)] = mover_of(p);
+    if (!p.enabled) continue;
+    skills::TablePlayer tp;
+    tp.mover = movers_[static_cast<std::size_t>(i)];
+    // Teammates count as seen now (an optimistic guess of theirs would make nobody go), the
+    // opponents' unseen cycles (capped) as time they have spent running: the safe side of each.
+    tp.age = mate ? 0 : std::min(p.age, kOpponentAgeCap);
+    tp.teammate = mate;
+    tp.self = mate && p.unum == f.self_unum;
+    tp.unum = p.unum;
+    if (p.goalie) tp.catch_zone = penalty_zone(mate);
+    table_index_[static_cast<std::size_t>(i)] = static_cast<int>(players_.size());
+    players_.push_back(tp);
+    if (!mate && p.age <= kOpponentMaxAge) opponents_.push_back(tp.mover);
+  }
+  solve_contenders();
+
+  // Our fastest: the goalie only when it gets the ball inside its area, the locked taker never.
+  for (int unum = 1; unum <= sim::kTeamSize; ++unum) {
+    const skills::Interception& it = intercept_of(unum - 1);
+    if (!it.reachable() || unum == memory.locked_taker) continue;
+    if (unum == 1 && !team_play::in_own_penalty_area(it.point, 0.5)) continue;
+    if (fastest_mate_ == 0 || it.cycles < mate_cycles(fastest_mate_)) fastest_mate_ = unum;
+  }
+  for (int i = kOpponentBase; i < 2 * sim::kTeamSize; ++i) {
+    const skills::Interception& it = intercept_of(i);
+    if (it.reachable() && (fastest_opp_ < 0 || it.cycles < intercept_of(fastest_opp_).cycles)) fastest_opp_ = i;
+  }
+
+  // The offside line: the second-last opponent (the goalie counts), at least the ball and 0.
+  double first = 0.0, second = 0.0;
+  for (const PlayerView& p : f.opps) {
+    if (!p.enabled) continue;
+    if (p.pos.x > first) {
+      second = first;
+      first = p.pos.x;
+    } else if (p.pos.x > second) {
+      second = p.pos.x;
+    }
+  }
+  offside_x_ = std::max(second, f.ball.x);
+}
+
+void Context::solve_contenders() {
+  // The ball's path only; players are solved one by one below.
+  table_.build({f.ball, f.ball_vel}, {}, sp());
+  const auto path = table_.ball_path();
+  const skills::TableOptions options;
+  // A lower bound of each player's cycles: no player covers more than player_speed_max a
+  // cycle (the step caps the speed), so it needs at least (distance - reach) / speed_max
+  // cycles, less its age.
+  const int n = static_cast<int>(players_.size());
+  found_.assign(static_cast<std::size_t>(n), skills::Interception{});
+  std::vector<std::pair<int, int>> order;  // (bound, player)
+  order.reserve(players_.size());
+  for (int i = 0; i < n; ++i) {
+    const skills::TablePlayer& p = players_[static_cast<std::size_t>(i)];
+    const sim::PlayerType& type = *p.mover.type;
+    double reach = type.kickable_area(sp().ball_size);
+    if (p.catch_zone) reach = std::max(reach, skills::sure_catch_reach(type, sp()));
+    int bound = skills::kUnreachable;
+    for (int t = 0; t < static_cast<int>(path.size()); ++t) {
+      const double gap = (path[static_cast<std::size_t>(t)] - p.mover.pos).r() - reach;
+      if (gap <= (t + p.age) * type.player_speed_max + 1e-6) {
+        bound = t;
+        break;
+      }
+    }
+    if (bound == skills::kUnreachable && !path.empty()) {
+      const double gap = (path.back() - p.mover.pos).r() - reach;
+      bound = std::max(static_cast<int>(path.size()),
+                       static_cast<int>(std::floor(gap / type.player_speed_max)) - p.age);
+    }
+    skills::Interception& it = found_[static_cast<std::size_t>(i)];
+    it.player = i;
+    it.cycles = bound;
+    it.point = path.empty() ? f.ball : path[static_cast<std::size_t>(std::min<int>(bound, static_cast<int>(path.size()) - 1))];
+    order.emplace_back(bound, i);
+  }
+  std::stable_sort(order.begin(), order.end());
+  // Exact solves in bound order, per side, while the bound can still beat the side's best.
+  int best[2] = {skills::kUnreachable, skills::kUnreachable};
+  for (const auto& [bound, i] : order) {
+    const skills::TablePlayer& p = players_[static_cast<std::size_t>(i)];
+    int& side_best = best[p.teammate ? 0 : 1];
+    if (!p.self && bound > side_best) continue;
+    skills::Interception it = table_.solve(p, sp(), options);
+    it.player = i;
+    found_[static_cast<std::size_t>(i)] = it;
+    // The goalie (outside its area) and the locked taker may not count as our fastest.
+    const bool may_lead = !p.teammate || (p.unum != 1 && p.unum != memory.locked_taker);
+    if (may_lead) side_best = std::min(side_best, it.cycles);
+  }
+}
+
+const skills::Interception& Context::intercept_of(int index) const {
+  const int t = table_index_[static_cast<std::size_t>(index)];
+  return t < 0 ? kNone : found_[static_cast<std::size_t>(t)];
+}
+
+sim::Vec2 Context::lighthouse() const {
+  const skills::Interception* best = nullptr;
+  for (const skills::Interception& it : found_)
+    if (it.reachable() && (best == nullptr || it.cycles < best->cycles)) best = &it;
+  return best == nullptr ? f.ball : best->point;
+}
+
+Race Context::race(sim::Vec2 from, sim::Vec2 vel, int receiver) const {
+  std::vector<skills::TablePlayer> racers;
+  racers.reserve(sim::kTeamSize + 1);
+  for (const skills::TablePlayer& p : players_)
+    if (!p.teammate || p.unum == receiver) racers.push_back(p);
+  skills::InterceptTable t;
+  t.build({from, vel}, racers, sp());
+  // The kick leaves from where the ball lies now: a player that has it kickable now (cycle 0)
+  // does not take it; the race starts one cycle on, on the ball's path from there.
+  std::vector<skills::TablePlayer> late;
+  for (int i = 0; i < static_cast<int>(racers.size()); ++i)
+    if (t.of(i).cycles == 0) late.push_back(racers[static_cast<std::size_t>(i)]);
+  skills::InterceptTable t1;
+  if (!late.empty()) t1.build({from + vel, vel * sp().ball_decay}, late, sp());
+  Race r;
+  int next_late = 0;
+  for (int i = 0; i < static_cast<int>(racers.size()); ++i) {
+    int cycles = t.of(i).cycles;
+    if (cycles == 0) {
+      const int c1 = t1.of(next_late++).cycles;
+      cycles = c1 == skills::kUnreachable ? c1 : c1 + 1;
+    }
+    if (racers[static_cast<std::size_t>(i)].teammate) r.mate = cycles;
+    else r.opp = std::min(r.opp, cycles);
+  }
+  return r;
+}
+
+std::optional<sim::Command> Context::go_to(sim::Vec2 target, double precision, double power) const {
+  const skills::Mover& m = mover(f.self_unum - 1);
+  const sim::Vec2 to = target - (m.pos + m.vel);
+  if (to.r() > kFarRunDistance) {
+    // Far away the first command hardly depends on the plan: face the point, then run at it
+    // (stamina-capped). The exact model takes over for the last metres.
+    if (auto t = face(target, kFarRunToleranceDeg)) return t;
+    return sim::Command::dash(skills::stamina_capped_power(m, power, sp()), 0.0);
+  }
+  skills::DashPolicy policy;
+  policy.power = power;
+  const skills::NavPlan plan = skills::nav_plan(mover(f.self_unum - 1), {target, precision, false}, sp(), policy);
+  if (plan.reach.cycles == 0) return std::nullopt;
+  return plan.command;
+}
+
+std::optional<sim::Command> Context::face(sim::Vec2 target, double tolerance_deg) const {
+  const PlayerView& p = me();
+  const double off = sim::normalize_angle((target - (p.pos + p.vel)).th() - p.body);
+  if (std::fabs(sim::rad2deg(off)) <= tolerance_deg) return std::nullopt;
+  // The moment that turns by `off` at the current speed (rcss divides by 1 + inertia·speed).
+  const double moment = sim::rad2deg(off) * (1.0 + p.type->inertia_moment * p.vel.r());
+  return sim::Command::turn(std::clamp(moment, sp().minmoment, sp().maxmoment));
+}
+
+std::optional<sim::Command> Context::intercept() const {
+  const skills::Interception& it = intercept_of(f.self_unum - 1);
+  if (!it.reachable()) return go_to(table_.ball_path().empty() ? f.ball : table_.ball_path().back(), 0.5, sp().max_dash_power);
+  skills::DashPolicy policy;
+  policy.power = sp().max_dash_power;
+  // Be at the interception point by its cycle, and wait there for the ball.
+  return skills::nav_plan_by(mover(f.self_unum - 1), it.goal, it.cycles, sp(), policy).command;
+}
+
+sim::Command Context::kick_to(sim::Vec2 target, double speed) const {
+  if (single_kick_) speed = std::min(speed, max_speed(target, 1));
+  return skills::kick_to(area_, mover(f.self_unum - 1), {f.ball, f.ball_vel}, skills::KickTarget::at(target), speed,
+                         opponents_)
+      .first;
+}
+
+double Context::max_speed(sim::Vec2 target, int kicks) const {
+  const auto speeds = skills::max_kick_speeds(area_, mover(f.self_unum - 1), {f.ball, f.ball_vel},
+                                              skills::KickTarget::at(target), opponents_);
+  if (single_kick_) kicks = 1;
+  return speeds[static_cast<std::size_t>(std::clamp(kicks, 1, skills::kMaxKicks) - 1)];
+}
+
+std::optional<sim::Command> Context::dribble(double direction) const {
+  const skills::Mover& m = mover(f.self_unum - 1);
+  const skills::BallState ball{f.ball, f.ball_vel};
+  if (std::fabs(sim::rad2deg(sim::normalize_angle(direction - m.body))) > kDribbleTurnDeg) {
+    const skills::TurnWithBall t = skills::turn_with_ball(area_, m, ball, direction, opponents_);
+    if (!t.valid || t.safety <= 0.0) return std::nullopt;
+    return t.kick_first ? t.kick : t.turn;
+  }
+  const skills::DribblePlan plan = skills::best_kick_and_run(area_, m, ball, direction, opponents_);
+  if (!plan.valid) return std::nullopt;
+  return plan.kick;
+}
+
+sim::Command Context::hold() const {
+  const skills::HoldPlan h = skills::hold_ball(area_, mover(f.self_unum - 1), {f.ball, f.ball_vel}, opponents_);
+  if (!h.valid) return clear();
+  if (h.kick) return h.command;
+  if (auto t = face({field::kPitchHalfLength, 0.0}, 10.0)) return *t;
+  return h.command;
+}
+
+sim::Command Context::clear() const {
+  // Around the direction of the opponent's penalty spot: up the pitch, and into it from a
+  // touch line or a corner.
+  const double base = (sim::Vec2{field::kPitchHalfLength - field::kPenaltySpotDist, 0.0} - f.ball).th();
+  const skills::ClearPlan plan = skills::clear_ball(area_, mover(f.self_unum - 1), {f.ball, f.ball_vel}, opponents_,
+                                                    base, sim::deg2rad(kClearHalfWidthDeg));
+  if (!single_kick_ || plan.kick.kicks <= 1) return plan.kick.first;
+  // One kick in the chosen direction, as fast as one kick sends it.
+  const sim::Vec2 target = f.ball + sim::Vec2::polar(30.0, plan.dir);
+  return kick_to(target, max_speed(target, 1));
+}
+
+}  // namespace agents::rules
