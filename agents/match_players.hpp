@@ -24,6 +24,7 @@ class MatchPlayers : public sim::CycleDriver {
   void decide(const sim::Match& match, int slot, sim::Commands& out) override;
 
   Agent& agent(int slot) { return *by_slot_[static_cast<std::size_t>(slot)]; }
+  const Agent& agent(int slot) const { return *by_slot_[static_cast<std::size_t>(slot)]; }
 
  private:
   std::vector<std::unique_ptr<Agent>> by_slot_;

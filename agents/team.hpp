@@ -21,6 +21,10 @@
 
 namespace agents {
 
+namespace world_model {
+class WorldModel;
+}
+
 /// What one agent knows when it decides, once per cycle.
 struct AgentInput {
   /// What this player received after the last step (referee hears, sense_body, hears, see);
@@ -53,6 +57,9 @@ class Agent {
   virtual void act(const AgentInput& input, sim::Commands& out) = 0;
   /// A copy of this agent, belief and memory included (branching a match copies its agents).
   virtual std::unique_ptr<Agent> clone() const = 0;
+  /// The agent's belief about the match (agents/world_model), read-only, for tools that
+  /// measure it against the true world; nullptr for an agent that keeps none.
+  virtual const world_model::WorldModel* belief() const { return nullptr; }
 };
 
 /// How one agent is made.

@@ -32,6 +32,7 @@ class ChaserAgent final : public Agent {
   explicit ChaserAgent(const AgentSetup& setup) : setup_(setup), wm_(setup.side, setup.unum) {}
   void act(const AgentInput& input, sim::Commands& out) override;
   std::unique_ptr<Agent> clone() const override { return std::make_unique<ChaserAgent>(*this); }
+  const world_model::WorldModel* belief() const override { return &wm_; }
 
   const ChaserMemory& memory() const { return memory_; }
   const world_model::WorldModel& world_model() const { return wm_; }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "agents/world_model/seen_quantities.hpp"
+#include "agents/world_model/sighting_variance.hpp"
 
 namespace agents::world_model {
 namespace {
@@ -15,14 +16,25 @@ constexpr double kHeadSlackDeg = 0.3;
 // Own position jitter between sees, on top of the belief's own error.
 constexpr double kPositionSlack = 0.1;
 constexpr double kVelocitySlack = 0.02;
+// A see that keeps the prediction narrows the variance (the two combined), but never below
+// this fraction of the see's own: the quantization errors of successive sees of a slow ball
+// repeat, so combining them must not pretend to beat them.
+constexpr double kRepeatFloor = 0.25;
+// A ball that should have been seen where believed and was not is somewhere else: at least
+// this variance per coordinate (m²), about a 5 m spread.
+constexpr double kLostPosVariance = 25.0;
+
+// The variance of two independent estimates combined.
+double combined(double a, double b) { return a + b > 0.0 ? a * b / (a + b) : 0.0; }
 
 // How far `v` lies outside [r.lo, r.hi].
 double outside(const Range& r, double v) { return v < r.lo ? r.lo - v : (v > r.hi ? v - r.hi : 0.0); }
 
 }  // namespace
 
-void BallBelief::predict(double ball_decay, double ball_rand) {
+void BallBelief::predict(double ball_decay, double ball_rand, double ball_speed_max) {
   surprised = false;
+  var.step(ball_decay, motion_noise_variance(ball_rand, vel.r()), max_velocity_variance(ball_speed_max));
   pos += vel;
   vel *= ball_decay;
   const double noise = ball_rand * vel.r() / std::max(ball_decay, 1e-9);
@@ -30,6 +42,7 @@ void BallBelief::predict(double ball_decay, double ball_rand) {
   pos_error = std::min(pos_error + vel_error, 100.0);
   if (pos_age < kNeverSeen) ++pos_age;
   if (vel_age < kNeverSeen) ++vel_age;
+  if (seen_age < kNeverSeen) ++seen_age;
 }
 
 void BallBelief::place(Vec2 at) {
@@ -38,15 +51,20 @@ void BallBelief::place(Vec2 at) {
   known = true;
   lost = false;
   pos_age = 0;  // as good as seen
+  seen_age = 0;
   seen_pos = at;
   seen_error = 0.0;
   pos_error = 0.0;
   vel_error = 0.0;
+  var = MotionVariance{};
+  heard = false;
 }
 
 void BallBelief::observe(const sim::SeenObject& seen, const Pose& self, Vec2 self_vel, double quantize_step,
-                         double ball_decay) {
+                         double ball_decay, double self_pos_var, double self_vel_var) {
   if (!seen.has_dist) return;  // low quality: a direction alone does not place it
+  const SightingVariance sv = sighting_variance(seen, quantize_step, self_pos_var, self_vel_var);
+  const MotionVariance prior = var;
   const Range dist = seen_distance_range(seen.dist, quantize_step);
   const Range dir{sim::deg2rad(seen.dir - 0.5 - kHeadSlackDeg), sim::deg2rad(seen.dir + 0.5 + kHeadSlackDeg)};
 
@@ -61,6 +79,9 @@ void BallBelief::observe(const sim::SeenObject& seen, const Pose& self, Vec2 sel
   const double a = keep ? dir.clamp(a_pred) : sim::deg2rad(seen.dir);
   pos = self.pos + Vec2::polar(r, self.head + a);
   pos_error = std::max(dist.half_width(), r * (dir.half_width()));
+  const double prior_seen_pos_var = seen_var;
+  var.pos = keep ? std::max(combined(prior.pos, sv.pos), kRepeatFloor * sv.pos) : sv.pos;
+  var.cov = 0.0;
 
   if (seen.has_change) {
     // Relative velocity along the sight line (radial) and across it (tangential, +90°).
@@ -80,29 +101,35 @@ void BallBelief::observe(const sim::SeenObject& seen, const Pose& self, Vec2 sel
     const double tt = keep_vel ? tangential.clamp(vt) : tangential.mid();
     vel = self_vel + e * rr + n * tt;
     vel_error = std::max(radial.half_width(), tangential.half_width());
+    var.vel = keep_vel ? std::max(combined(prior.vel, sv.vel), kRepeatFloor * sv.vel) : sv.vel;
     vel_age = 0;
   } else {
     // No change terms (a close (B) entry, or far away): seen last cycle too, the ball moved
     // by its velocity before the decay since (spec §3.4).
-    const bool consecutive = known && !lost && pos_age == 1;
+    const bool consecutive = known && !lost && seen_age == 1;
     const double diff_error = (pos_error + seen_error) * ball_decay;
     const Vec2 diff_vel = (pos - seen_pos) * ball_decay;
     // No ball moves faster than ball_speed_max (3): a larger step was a jump of the belief.
     if (consecutive && diff_vel.r() <= 3.0 * ball_decay + diff_error && (!keep || diff_error < vel_error)) {
       vel = diff_vel;
       vel_error = diff_error;
+      var.vel = (var.pos + prior_seen_pos_var) * ball_decay * ball_decay;
     } else if (!keep) {
       // Moved unexpectedly and nothing tells how fast: assume it rests.
       vel = {0.0, 0.0};
       vel_error = 3.0;
       vel_age = kNeverSeen;
+      var.vel = kUnknownVelVariance;
     }
   }
   seen_pos = pos;
   seen_error = pos_error;
+  seen_var = var.pos;
   known = true;
   lost = false;
+  heard = false;
   pos_age = 0;
+  seen_age = 0;
 }
 
 void BallBelief::missed(const Pose& self, double view_half_angle, double visible_distance) {
@@ -113,7 +140,10 @@ void BallBelief::missed(const Pose& self, double view_half_angle, double visible
   const bool near = r + slack < visible_distance;
   const double margin = r > slack ? std::asin(std::min(1.0, slack / r)) + sim::deg2rad(1.0) : sim::kPi;
   const bool in_cone = std::fabs(sim::normalize_angle(rel.th() - self.head)) < view_half_angle - margin;
-  if (near || in_cone) lost = true;
+  if (near || in_cone) {
+    lost = true;
+    var.at_least(kLostPosVariance, kUnknownVelVariance);
+  }
 }
 
 }  // namespace agents::world_model

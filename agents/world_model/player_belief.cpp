@@ -4,10 +4,20 @@
 #include <cmath>
 
 #include "agents/world_model/seen_quantities.hpp"
+#include "agents/world_model/sighting_variance.hpp"
 
 namespace agents::world_model {
 
 using sim::Vec2;
+
+PlayerMotion player_motion(const sim::PlayerType& type, const sim::ServerParams& sp) {
+  PlayerMotion m;
+  m.decay = type.player_decay;
+  m.accel = std::min(sp.max_dash_power * type.dash_power_rate * type.effort_max, sp.player_accel_max);
+  m.speed_max = type.player_speed_max;
+  m.rand = sp.player_rand;
+  return m;
+}
 
 void predict(PlayerBelief& p, double player_decay) {
   if (!p.seen) return;
@@ -18,24 +28,39 @@ void predict(PlayerBelief& p, double player_decay) {
   p.action = 0;
 }
 
+void predict(PlayerBelief& p, const PlayerMotion& m) {
+  if (!p.seen) return;
+  // Unseen, it may have dashed any way at up to its top push, on top of the motion noise.
+  const double noise = motion_noise_variance(m.rand, p.vel.r()) +
+                       max_velocity_variance(m.accel);
+  p.var.step(m.decay, noise, max_velocity_variance(m.speed_max));
+  predict(p, m.decay);
+}
+
 Vec2 sighted_position(const sim::SeenObject& seen, const Pose& self, double quantize_step) {
   const double r = seen_distance_range(seen.dist, quantize_step).mid();
   return self.pos + Vec2::polar(r, self.head + sim::deg2rad(seen.dir));
 }
 
-void observe(PlayerBelief& p, const sim::SeenObject& seen, const Pose& self, Vec2 self_vel, double quantize_step) {
+void observe(PlayerBelief& p, const sim::SeenObject& seen, const Pose& self, Vec2 self_vel, double quantize_step,
+             double self_pos_var, double self_vel_var, double unknown_vel_var) {
   if (!seen.has_dist) return;
+  const SightingVariance sv = sighting_variance(seen, quantize_step, self_pos_var, self_vel_var);
   const double r = seen_distance_range(seen.dist, quantize_step).mid();
   const double th = self.head + sim::deg2rad(seen.dir);
   p.pos = self.pos + Vec2::polar(r, th);
+  p.var.pos = sv.pos;
+  p.var.cov = 0.0;
   if (seen.has_change) {
     const Vec2 e = Vec2::polar(1.0, th);
     const Vec2 n{-e.y, e.x};
     const double radial = dist_change_ratio_range(seen.dist_change, seen.dist).mid() * r;
     const double tangential = sim::deg2rad(seen.dir_change) * r;
     p.vel = self_vel + e * radial + n * tangential;
+    p.var.vel = sv.vel;
   } else {
     p.vel = {0.0, 0.0};
+    p.var.vel = unknown_vel_var;
   }
   if (seen.has_body_head) {
     p.body = sim::normalize_angle(self.head + sim::deg2rad(seen.body_dir));
@@ -49,11 +74,14 @@ void observe(PlayerBelief& p, const sim::SeenObject& seen, const Pose& self, Vec
 }
 
 int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& taken, int skip, Vec2 at,
-                double speed, bool allow_stale, double* distance) {
+                double speed, bool allow_stale, double* distance, double sight_sigma, bool allow_any) {
   int best = 0;
   double best_d = 0.0;
   int stale = 0;
   int stale_age = -1;
+  int any = 0;
+  double any_d = 0.0;
+  (void)sight_sigma;
   for (int unum = 1; unum <= sim::kTeamSize; ++unum) {
     const std::size_t i = static_cast<std::size_t>(unum - 1);
     if (unum == skip || taken[i]) continue;
@@ -67,6 +95,10 @@ int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& 
     // Reach since last seen, plus the sightings' own error (5% of the distance, quantization).
     const double reach = speed * std::min(age, 30) + 2.0;
     const double d = (p.pos - at).r();
+    if (any == 0 || d < any_d) {
+      any = unum;
+      any_d = d;
+    }
     if (d <= reach && (best == 0 || d < best_d)) {
       best = unum;
       best_d = d;
@@ -75,7 +107,10 @@ int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& 
   if (distance != nullptr) *distance = best_d;
   if (best != 0 || !allow_stale) return best;
   // A track seen only just now elsewhere cannot be this player.
-  return stale_age >= 5 ? stale : 0;
+  if (stale_age >= 5) return stale;
+  if (!allow_any) return 0;
+  if (distance != nullptr) *distance = any_d;
+  return any;
 }
 
 }  // namespace agents::world_model

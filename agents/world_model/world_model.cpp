@@ -6,6 +6,8 @@
 
 #include "agents/world_model/action_model.hpp"
 #include "agents/world_model/field_marks.hpp"
+#include "agents/world_model/motion_variance.hpp"
+#include "agents/world_model/say_codec.hpp"
 #include "agents/world_model/seen_quantities.hpp"
 #include "sim/field.hpp"
 
@@ -18,6 +20,18 @@ using sim::Vec2;
 // Smallest variance a see fix is trusted to: its quantization errors repeat from see to see
 // while the player stands still, so averaging them must not pretend to beat them.
 constexpr double kMinFixVariance = 0.05 * 0.05;
+// The head angle after a see is known to about this much (standard deviation, radians): it
+// spreads the direction of one's own velocity.
+const double kHeadSigma = sim::deg2rad(0.2);
+// Of a ball within a player's reach that was not seen, about this share of its velocity
+// variance under a full kick is added: that player may or may not have kicked it.
+constexpr double kOthersKickShare = 0.5;
+// A hearer checks a message's sender against the direction it heard the voice from only
+// beyond this distance (m): nearer, a metre of the sender's quantization is a wide angle.
+constexpr double kMinHeardCheckDistance = 3.0;
+// Slack on that direction (degrees): the printed direction is truncated (1) and the
+// hearer's body angle known to a fraction of a degree.
+constexpr double kHeardDirSlackDeg = 1.5;
 using sim::field::kGoalAreaHalfWidth;
 using sim::field::kGoalAreaLength;
 using sim::field::kPenaltyAreaHalfWidth;
@@ -67,6 +81,7 @@ void WorldModel::sent(const sim::Commands& commands) {
 
 void WorldModel::update(const AgentInput& in) {
   from_fullstate_ = false;
+  heard_ = refused_ = 0;
   kicked_ = false;
   caught_ = false;
   collided_with_ball_ = false;
@@ -83,10 +98,20 @@ void WorldModel::update(const AgentInput& in) {
     update_self(in, p.sense_body, before);
     update_ball(in, before);
     const sim::ServerParams& sp = in.sp();
-    for (int u = 1; u <= sim::kTeamSize; ++u) {
-      predict(mates_[static_cast<std::size_t>(u - 1)], in.teammate_type(u).player_decay);
-      predict(opps_[static_cast<std::size_t>(u - 1)], sp.player_decay);
+    // An opponent's type is not told: it may be as quick as the quickest type.
+    PlayerMotion opp = player_motion(in.type(0), sp);
+    opp.decay = sp.player_decay;
+    for (const sim::PlayerType& t : *in.types) {
+      const PlayerMotion m = player_motion(t, sp);
+      opp.accel = std::max(opp.accel, m.accel);
+      opp.speed_max = std::max(opp.speed_max, m.speed_max);
     }
+    for (int u = 1; u <= sim::kTeamSize; ++u) {
+      predict(mates_[static_cast<std::size_t>(u - 1)], player_motion(in.teammate_type(u), sp));
+      predict(opps_[static_cast<std::size_t>(u - 1)], opp);
+    }
+    others_may_kick(in);
+    hear_teammates(in, p);
     if (see_age_ < kNeverSeen) ++see_age_;
     if (p.see) see(in, *p.see);
   }
@@ -121,7 +146,8 @@ void WorldModel::take_fullstate(const AgentInput& in, const sim::FullState& fs, 
 
   ball_.place({fs.ball_x, fs.ball_y});
   ball_.vel = {fs.ball_vx, fs.ball_vy};
-  ball_.pos_age = ball_.vel_age = 0;
+  ball_.pos_age = ball_.vel_age = ball_.seen_age = 0;
+  ball_.var = MotionVariance{};
   for (PlayerBelief& b : mates_) b = PlayerBelief{};
   for (PlayerBelief& b : opps_) b = PlayerBelief{};
   for (const sim::FullStatePlayer& fp : fs.players) {
@@ -136,6 +162,7 @@ void WorldModel::take_fullstate(const AgentInput& in, const sim::FullState& fs, 
       self_.located = true;
       self_.pos_age = 0;
       self_.pos_var = 0.0;
+      self_.vel_var = 0.0;
       self_.stamina = fp.stamina;
       self_.effort = fp.effort;
       self_.recovery = fp.recovery;
@@ -149,6 +176,7 @@ void WorldModel::take_fullstate(const AgentInput& in, const sim::FullState& fs, 
     b.vel = vel;
     b.body = body;
     b.body_known = true;
+    b.var = MotionVariance{};
     b.goalie = fp.goalie;
     b.action = fp.action == 'k' || fp.action == 't' ? fp.action : 0;
     if (fp.side != side_) opp_types_[static_cast<std::size_t>(fp.unum - 1)] = fp.type;
@@ -217,6 +245,10 @@ void WorldModel::update_self(const AgentInput& in, const sim::SenseBody& sb, con
   // Velocity from sense_body: relative to the head, direction truncated (spec §8.1).
   const double dir = truncated_degrees_range(sb.speed_dir).mid();
   self_.vel = Vec2::polar(sb.speed, self_.head() + sim::deg2rad(dir));
+  // The speed is rounded to 0.01, its direction truncated to a degree (a width of 1) and the
+  // head known to kHeadSigma: radial and tangential spreads, averaged over the two axes.
+  self_.vel_var = 0.5 * (uniform_variance(0.01) + uniform_variance(sb.speed * sim::deg2rad(1.0)) +
+                         std::pow(sb.speed * kHeadSigma, 2));
   const bool collided = sb.collision_ball || sb.collision_player || sb.collision_post;
   double step_error = 0.015 + 0.02 * sb.speed / std::max(type.player_decay, 0.1);
   if (moved) {
@@ -264,9 +296,11 @@ void WorldModel::update_ball(const AgentInput& in, const SelfBelief& before) {
     const double noise = 2.0 * type.kick_rand * std::fabs(k.a) / sp.maxpower;
     ball_.vel_error += noise;
     ball_.pos_error += noise;
+    // The noise is a push of up to that size in any direction.
+    ball_.var.vel += motion_noise_variance(1.0, noise);
   }
   // The ball does not move before the kick-off (spec §3.1).
-  if (play_.mode != PlayMode::BeforeKickOff) ball_.predict(sp.ball_decay, sp.ball_rand);
+  if (play_.mode != PlayMode::BeforeKickOff) ball_.predict(sp.ball_decay, sp.ball_rand, sp.ball_speed_max);
   const double touching = type.player_size + sp.ball_size;
   if (collided_with_ball_ && ball_.known && (ball_.pos - self_.pos).r() < touching + 0.5 + ball_.pos_error) {
     // Ball and player were pushed apart and both velocities multiplied by -0.1 (spec §6.2).
@@ -275,14 +309,18 @@ void WorldModel::update_ball(const AgentInput& in, const SelfBelief& before) {
     ball_.vel *= -0.1;
     ball_.pos_error = std::max(ball_.pos_error, 0.3);
     ball_.vel_error = std::max(ball_.vel_error, 0.2);
+    ball_.var.at_least(bound_variance(0.3), bound_variance(0.2));
   }
   for (int i = 0; i < n_entered_; ++i) place_ball_for(in, entered_[static_cast<std::size_t>(i)]);
   if (play_.holder != sim::Side::Neutral && ball_.known) {
     ball_.vel = {0.0, 0.0};
+    ball_.var.vel = 0.0;
+    ball_.var.cov = 0.0;
     if (our_goalie_holds() && in.goalie) {
       // A held ball sits in front of its goalie (spec §3.3 step 3d).
       ball_.pos = self_.pos + Vec2::polar(type.player_size + sp.ball_size, self_.body);
       ball_.pos_error = std::sqrt(self_.pos_var);
+      ball_.var = MotionVariance{self_.pos_var, 0.0, 0.0};
     }
   }
 }
@@ -308,6 +346,7 @@ void WorldModel::place_ball_for(const AgentInput& in, PlayMode mode) {
     case PlayMode::KickIn_Left: case PlayMode::KickIn_Right:
       if (ball_.known) ball_.place(truncate_to_pitch(b));
       ball_.pos_error = 1.0;
+      ball_.var.pos = bound_variance(1.0);
       return;
     case PlayMode::Drop_Ball: {
       Vec2 p = truncate_to_pitch(b);
@@ -315,6 +354,7 @@ void WorldModel::place_ball_for(const AgentInput& in, PlayMode mode) {
         p = {(p.x > 0.0 ? 1.0 : -1.0) * (kPitchHalfLength - kPenaltyAreaLength), (p.y > 0.0 ? 1.0 : -1.0) * kPenaltyAreaHalfWidth};
       if (ball_.known) ball_.place(p);
       ball_.pos_error = 1.0;
+      ball_.var.pos = bound_variance(1.0);
       return;
     }
     case PlayMode::PenaltySetup_Left: case PlayMode::PenaltySetup_Right:
@@ -333,6 +373,7 @@ void WorldModel::place_ball_for(const AgentInput& in, PlayMode mode) {
       ball_.vel = {0.0, 0.0};
       ball_.vel_error = 0.0;
       ball_.pos_error = std::max(ball_.pos_error, 2.0);
+      ball_.var = MotionVariance{std::max(ball_.var.pos, bound_variance(2.0)), 0.0, 0.0};
       return;
   }
 }
@@ -368,7 +409,7 @@ void WorldModel::see(const AgentInput& in, const sim::See& see) {
   mates_taken[static_cast<std::size_t>(unum_ - 1)] = true;
   for (const sim::SeenObject& o : see.objects) {
     if (o.kind == sim::SeenKind::Ball) {
-      if (!ball_seen) ball_.observe(o, me, self_.vel, sp.quantize_step, sp.ball_decay);
+      if (!ball_seen) ball_.observe(o, me, self_.vel, sp.quantize_step, sp.ball_decay, self_.pos_var, self_.vel_var);
       ball_seen = true;
       continue;
     }
@@ -403,9 +444,93 @@ void WorldModel::see(const AgentInput& in, const sim::See& see) {
     }
     if (unum < 1 || unum > sim::kTeamSize || team == nullptr) continue;
     (*taken)[static_cast<std::size_t>(unum - 1)] = true;
-    observe((*team)[static_cast<std::size_t>(unum - 1)], o, me, self_.vel, sp.quantize_step);
+    const sim::PlayerType& type = team == &mates_ ? in.teammate_type(unum) : in.type(0);
+    observe((*team)[static_cast<std::size_t>(unum - 1)], o, me, self_.vel, sp.quantize_step, self_.pos_var,
+            self_.vel_var, max_velocity_variance(type.player_speed_max * type.player_decay));
   }
   if (!ball_seen) ball_.missed(me, view_half_angle(sp), sp.visible_distance);
+}
+
+
+void WorldModel::others_may_kick(const AgentInput& in) {
+  if (!ball_.known || play_.mode == PlayMode::BeforeKickOff) return;
+  const sim::ServerParams& sp = in.sp();
+  const double area = in.type(0).kickable_area(sp.ball_size);
+  for (const TeamBelief* team : {&mates_, &opps_}) {
+    for (int unum = 1; unum <= sim::kTeamSize; ++unum) {
+      if (team == &mates_ && unum == unum_) continue;
+      const PlayerBelief& p = (*team)[static_cast<std::size_t>(unum - 1)];
+      if (!p.seen) continue;
+      const double reach = area + 2.0 * std::sqrt(p.var.pos + ball_.var.pos);
+      if ((p.pos - ball_.pos).r() > reach) continue;
+      ball_.var.vel = std::max(ball_.var.vel, kOthersKickShare * max_velocity_variance(sp.ball_accel_max));
+      return;
+    }
+  }
+}
+
+void WorldModel::hear_teammates(const AgentInput& in, const sim::Percept& p) {
+  const sim::ServerParams& sp = in.sp();
+  for (const sim::Hear& h : p.hears) {
+    if (h.source != sim::Hear::Source::Teammate || h.partial) continue;
+    if (h.unum < 1 || h.unum > sim::kTeamSize || h.unum == unum_) continue;
+    const std::optional<SayMessage> m = decode_say(h.message);
+    if (!m) {
+      ++refused_;
+      continue;
+    }
+    // The voice came from where the message says the sender was (it may have run a cycle since).
+    const sim::PlayerType& type = in.teammate_type(h.unum);
+    const Vec2 to = m->sender - self_.pos;
+    if (self_.located && to.r() > kMinHeardCheckDistance) {
+      const double spread = kSaySenderStep + type.player_speed_max + 3.0 * std::sqrt(self_.pos_var);
+      const double slack = sim::rad2deg(std::atan2(spread, to.r())) + kHeardDirSlackDeg;
+      const Range heard = truncated_degrees_range(h.dir);
+      const double off = sim::normalize_angle(to.th() - self_.body - sim::deg2rad(heard.mid()));
+      if (std::fabs(off) > sim::deg2rad(heard.half_width() + slack)) {
+        ++refused_;
+        continue;
+      }
+    }
+    ++heard_;
+
+    // The sender, said last cycle: its quantization, and a cycle's run since.
+    PlayerBelief& mate = mates_[static_cast<std::size_t>(h.unum - 1)];
+    const double sender_var = uniform_variance(kSaySenderStep) + max_velocity_variance(type.player_speed_max);
+    if (!mate.seen || sender_var < mate.var.pos) {
+      if (!mate.seen) {
+        mate.vel = {0.0, 0.0};
+        mate.var.vel = max_velocity_variance(type.player_speed_max * type.player_decay);
+      }
+      mate.pos = m->sender;
+      mate.var.pos = sender_var;
+      mate.var.cov = 0.0;
+      mate.seen = true;
+      mate.age = 1;
+      mate.action = 0;
+    }
+
+    // The ball as the sender believed it last cycle, moved on by one step.
+    if (!m->has_ball) continue;
+    BallBelief told;
+    told.pos = m->ball_pos;
+    told.vel = m->ball_vel;
+    told.var = MotionVariance{m->ball_pos_sigma * m->ball_pos_sigma + uniform_variance(kSayBallPosStep),
+                              m->ball_vel_sigma * m->ball_vel_sigma + uniform_variance(kSayBallVelStep), 0.0};
+    if (play_.mode != PlayMode::BeforeKickOff) told.predict(sp.ball_decay, sp.ball_rand, sp.ball_speed_max);
+    if (ball_.known && !ball_.lost && told.var.pos >= ball_.var.pos) continue;
+    ball_.pos = told.pos;
+    ball_.vel = told.vel;
+    ball_.var = told.var;
+    ball_.pos_age = ball_.vel_age = m->ball_age + 1;
+    // The bounds the see's gate uses: about two and a half standard deviations.
+    ball_.pos_error = 2.5 * told.var.pos_sigma();
+    ball_.vel_error = 2.5 * told.var.vel_sigma();
+    ball_.known = true;
+    ball_.lost = false;
+    ball_.surprised = false;
+    ball_.heard = true;
+  }
 }
 
 }  // namespace agents::world_model

@@ -26,6 +26,7 @@ struct SelfBelief {
   bool located = false;        ///< a see (or a move) has fixed the position
   int pos_age = kNeverSeen;    ///< cycles since a see fixed the position
   double pos_var = 1e4;        ///< variance of each position coordinate (m²)
+  double vel_var = 0.0;        ///< variance of each velocity coordinate ((m/cycle)², sense_body's rounding)
   double stamina = 8000.0, effort = 1.0, recovery = 1.0, capacity = 0.0;
   sim::ViewWidth view_width = sim::ViewWidth::Normal;
   int catch_ban = 0;           ///< steps until a catch can succeed again (counted from own catches)
@@ -56,6 +57,14 @@ class WorldModel {
   const BallBelief& ball() const { return ball_; }
   const TeamBelief& teammates() const { return mates_; }   ///< own entry unused
   const TeamBelief& opponents() const { return opps_; }
+  /// Teammate (`teammate` true) or opponent `unum` (1..11); oneself is not in it (see self()).
+  const PlayerBelief& player(bool teammate, int unum) const {
+    return (teammate ? mates_ : opps_)[static_cast<std::size_t>(unum - 1)];
+  }
+  /// The messages understood this cycle from teammates (say_codec.hpp), and those refused
+  /// (not a message of this codec, or at odds with where the hearer heard it from).
+  int heard_messages() const { return heard_; }
+  int refused_messages() const { return refused_; }
   /// An opponent's type id where the fullstate told it; -1 (unknown) otherwise.
   int opponent_type(int unum) const { return opp_types_[static_cast<std::size_t>(unum - 1)]; }
 
@@ -83,6 +92,8 @@ class WorldModel {
   void update_ball(const AgentInput& in, const SelfBelief& before);
   void place_ball_for(const AgentInput& in, sim::PlayMode mode);
   void see(const AgentInput& in, const sim::See& see);
+  void others_may_kick(const AgentInput& in);
+  void hear_teammates(const AgentInput& in, const sim::Percept& p);
 
   sim::Side side_;
   int unum_;
@@ -100,6 +111,7 @@ class WorldModel {
   bool caught_ = false;        // own catch heard this cycle
   bool collided_with_ball_ = false;  // sense_body's (collision (ball)) this cycle
   int see_age_ = kNeverSeen;
+  int heard_ = 0, refused_ = 0;  // teammates' messages this cycle
   // Modes entered this cycle, in order, for the referee's ball placements.
   std::array<sim::PlayMode, 8> entered_{};
   int n_entered_ = 0;

@@ -18,5 +18,6 @@ void add_merge_command(CLI::App& app);    // tools/cli/batch_command.cpp
 void add_report_command(CLI::App& app);   // tools/cli/report_command.cpp
 void add_taxi_command(CLI::App& app);     // tools/cli/taxi_command.cpp
 void add_render_command(CLI::App& app);   // tools/cli/render_command.cpp
+void add_belief_command(CLI::App& app);   // tools/cli/belief_command.cpp
 
 }  // namespace pitch

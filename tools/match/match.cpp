@@ -141,9 +141,15 @@ namespace {
 class Runner final : public agents::MatchPlayers {
  public:
   Runner(agents::MatchPlayers players, const sim::Params& params, std::optional<sim::RcgWriter>& log,
-         const MatchConfig& config, std::uint64_t seed, const StepObserver& observer, MatchResult& result)
+         const MatchConfig& config, std::uint64_t seed, const StepObserver& observer,
+         const DecideObserver& decided, MatchResult& result)
       : agents::MatchPlayers(std::move(players)), params_(params), log_(log), config_(config), seed_(seed),
-        observer_(observer), result_(result) {}
+        observer_(observer), decided_(decided), result_(result) {}
+
+  void decide(const sim::Match& match, int slot, sim::Commands& out) override {
+    agents::MatchPlayers::decide(match, slot, out);
+    if (decided_) decided_(match, slot, agent(slot), out);
+  }
 
   void after_step(sim::Match& match) override {
     const sim::World& world = match.world();
@@ -171,6 +177,7 @@ class Runner final : public agents::MatchPlayers {
   const MatchConfig& config_;
   std::uint64_t seed_;
   const StepObserver& observer_;
+  const DecideObserver& decided_;
   MatchResult& result_;
   bool saved_ = false;
 };
@@ -200,7 +207,7 @@ sim::Match new_match(const MatchConfig& config, const sim::Params& params,
 
 }  // namespace
 
-MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
+MatchResult run_match(const MatchConfig& config, const StepObserver& observer, const DecideObserver& decided) {
   const auto started = std::chrono::steady_clock::now();
 
   // --- set-up: every bad input is found here, before the first step -----------------
@@ -241,7 +248,8 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer) {
   // --- the match ----------------------------------------------------------------------
   MatchResult result;
   result.seed = seed;
-  Runner runner(agents::MatchPlayers(*teams[0], *teams[1], seed), params, log, config, seed, observer, result);
+  Runner runner(agents::MatchPlayers(*teams[0], *teams[1], seed), params, log, config, seed, observer, decided,
+                result);
   const sim::World& world = match->world();
   // A referee that never reaches time_over is a bug; stop instead of spinning forever.
   const long max_steps = 10L * (static_cast<long>(sp.half_time_cycles()) * sp.nr_normal_halfs +

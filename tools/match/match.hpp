@@ -12,6 +12,13 @@
 #include "sim/params.hpp"
 #include "sim/simulator.hpp"
 
+namespace agents {
+class Agent;
+}
+namespace sim {
+class Match;
+}
+
 namespace pitch {
 
 /// Bad input to a match (unknown team, bad config or override, unwritable log): the
@@ -64,6 +71,10 @@ struct MatchResult {
 
 /// Called after every step (after the log record is written), before the step is sensed.
 using StepObserver = std::function<void(const sim::Simulator&)>;
+/// Called after each agent has decided (its belief then describes the world as it is): the
+/// match, the agent's slot (0..21), the agent (read-only) and the commands it sends this cycle,
+/// to which a measurement may append (e.g. the say a team would add).
+using DecideObserver = std::function<void(const sim::Match&, int slot, const agents::Agent&, sim::Commands& out)>;
 
 /// The config directory to use: `config_dir` when given, else the first of ./configs,
 /// and configs/ beside or above the running executable that holds server.conf.
@@ -77,7 +88,8 @@ sim::Params match_params(const MatchConfig& config);
 /// 2×11 players (unum 1 goalie), names the teams, kicks off at every half boundary. Same
 /// config and seed give a byte-identical log. Throws MatchInputError for bad input found
 /// before the first step (and for a state that cannot be saved).
-MatchResult run_match(const MatchConfig& config, const StepObserver& observer = {});
+MatchResult run_match(const MatchConfig& config, const StepObserver& observer = {},
+                      const DecideObserver& decided = {});
 
 /// The one result line `pitch match` prints.
 std::string format_result_line(const MatchResult& result);
