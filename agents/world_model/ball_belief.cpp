@@ -16,16 +16,9 @@ constexpr double kHeadSlackDeg = 0.3;
 // Own position jitter between sees, on top of the belief's own error.
 constexpr double kPositionSlack = 0.1;
 constexpr double kVelocitySlack = 0.02;
-// A see that keeps the prediction narrows the variance (the two combined), but never below
-// this fraction of the see's own: the quantization errors of successive sees of a slow ball
-// repeat, so combining them must not pretend to beat them.
-constexpr double kRepeatFloor = 0.25;
 // A ball that should have been seen where believed and was not is somewhere else: at least
 // this variance per coordinate (m²), about a 5 m spread.
 constexpr double kLostPosVariance = 25.0;
-
-// The variance of two independent estimates combined.
-double combined(double a, double b) { return a + b > 0.0 ? a * b / (a + b) : 0.0; }
 
 // How far `v` lies outside [r.lo, r.hi].
 double outside(const Range& r, double v) { return v < r.lo ? r.lo - v : (v > r.hi ? v - r.hi : 0.0); }
@@ -75,12 +68,14 @@ void BallBelief::observe(const sim::SeenObject& seen, const Pose& self, Vec2 sel
   const double off = std::hypot(outside(dist, r_pred), outside(dir, a_pred) * r_pred);
   const bool keep = known && !lost && off <= pos_error + kPositionSlack;
   surprised = known && !lost && !keep;
+  // Kept, the prediction moved into the see's intervals is no worse than either alone (the
+  // quantization errors of successive sees of a slow ball repeat: they do not average out).
   const double r = keep ? dist.clamp(r_pred) : dist.mid();
   const double a = keep ? dir.clamp(a_pred) : sim::deg2rad(seen.dir);
   pos = self.pos + Vec2::polar(r, self.head + a);
   pos_error = std::max(dist.half_width(), r * (dir.half_width()));
   const double prior_seen_pos_var = seen_var;
-  var.pos = keep ? std::max(combined(prior.pos, sv.pos), kRepeatFloor * sv.pos) : sv.pos;
+  var.pos = keep ? std::min(prior.pos, sv.pos) : sv.pos;
   var.cov = 0.0;
 
   if (seen.has_change) {
@@ -101,7 +96,7 @@ void BallBelief::observe(const sim::SeenObject& seen, const Pose& self, Vec2 sel
     const double tt = keep_vel ? tangential.clamp(vt) : tangential.mid();
     vel = self_vel + e * rr + n * tt;
     vel_error = std::max(radial.half_width(), tangential.half_width());
-    var.vel = keep_vel ? std::max(combined(prior.vel, sv.vel), kRepeatFloor * sv.vel) : sv.vel;
+    var.vel = keep_vel ? std::min(prior.vel, sv.vel) : sv.vel;
     vel_age = 0;
   } else {
     // No change terms (a close (B) entry, or far away): seen last cycle too, the ball moved

@@ -73,44 +73,32 @@ void observe(PlayerBelief& p, const sim::SeenObject& seen, const Pose& self, Vec
   p.age = 0;
 }
 
+double track_score(const PlayerBelief& p, Vec2 at, double sight_var, bool* fits) {
+  // A track never seen, or grown vaguer than the pitch, is a player anywhere.
+  const bool located = p.seen && p.var.pos < PlayerBelief::kUnknownPosVariance;
+  const double var = (located ? p.var.pos : PlayerBelief::kUnknownPosVariance) + sight_var;
+  const double d2 = located ? (p.pos - at).r2() : 0.0;
+  if (fits != nullptr) *fits = located && d2 <= kTrackGate * kTrackGate * var;
+  return d2 / (2.0 * var) + std::log(var);
+}
+
 int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& taken, int skip, Vec2 at,
-                double speed, bool allow_stale, double* distance, double sight_sigma, bool allow_any) {
+                double sight_var, bool allow_new, double* score) {
   int best = 0;
-  double best_d = 0.0;
-  int stale = 0;
-  int stale_age = -1;
-  int any = 0;
-  double any_d = 0.0;
-  (void)sight_sigma;
+  double best_score = 0.0;
   for (int unum = 1; unum <= sim::kTeamSize; ++unum) {
     const std::size_t i = static_cast<std::size_t>(unum - 1);
     if (unum == skip || taken[i]) continue;
-    const PlayerBelief& p = team[i];
-    const int age = p.seen ? p.age : kNeverSeen;
-    if (age > stale_age) {
-      stale = unum;
-      stale_age = age;
-    }
-    if (!p.seen) continue;
-    // Reach since last seen, plus the sightings' own error (5% of the distance, quantization).
-    const double reach = speed * std::min(age, 30) + 2.0;
-    const double d = (p.pos - at).r();
-    if (any == 0 || d < any_d) {
-      any = unum;
-      any_d = d;
-    }
-    if (d <= reach && (best == 0 || d < best_d)) {
+    bool fits = false;
+    const double s = track_score(team[i], at, sight_var, &fits);
+    if (!allow_new && !fits) continue;
+    if (best == 0 || s < best_score) {
       best = unum;
-      best_d = d;
+      best_score = s;
     }
   }
-  if (distance != nullptr) *distance = best_d;
-  if (best != 0 || !allow_stale) return best;
-  // A track seen only just now elsewhere cannot be this player.
-  if (stale_age >= 5) return stale;
-  if (!allow_any) return 0;
-  if (distance != nullptr) *distance = any_d;
-  return any;
+  if (score != nullptr) *score = best_score;
+  return best;
 }
 
 }  // namespace agents::world_model

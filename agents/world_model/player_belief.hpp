@@ -66,17 +66,23 @@ void observe(PlayerBelief& p, const sim::SeenObject& seen, const Pose& self, sim
 /// Where a sighting puts its player (global), for matching.
 sim::Vec2 sighted_position(const sim::SeenObject& seen, const Pose& self, double quantize_step);
 
-/// The track a sighting without a uniform number belongs to: among `team`'s unums not yet
-/// updated this see (`taken`, index unum-1) and not `skip` (oneself, 0 for none), the one
-/// the sighting at `at` fits best (smallest distance in standard deviations of the track's
-/// position, at least `sight_sigma`, the sighting's own), if within the track's gate (what a
-/// player running at `speed` covers since last seen, or three standard deviations, whichever
-/// is more); failing that (and if `allow_stale`), the longest unseen track if unseen for 5
-/// cycles or more (lowest unum on ties); failing that (and if `allow_any`), the best fit
-/// among all free tracks whatever its distance; else 0. `distance` (if given) receives the
-/// chosen track's distance.
+/// The track a sighting without a uniform number belongs to, among `team`'s unums not yet
+/// updated this see (`taken`, index unum-1) and not `skip` (oneself, 0 for none). Each track
+/// is scored by how likely it is to be seen at `at` (a sighting with variance `sight_var` per
+/// coordinate): d²/(2S) + ln S with S the track's position variance plus the sighting's, the
+/// lowest score best (lowest unum on ties). A track fits when d² ≤ kTrackGate²·S. Without
+/// `allow_new`, the best fitting track that has been seen, or 0; with it, the best of all
+/// free tracks, where a track never seen (or unseen long enough to be anywhere) scores as a
+/// player anywhere on the pitch: a sighting far from every fresh track starts or takes over
+/// one of those. `score` (if given) receives the chosen track's score.
 int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& taken, int skip, sim::Vec2 at,
-                double speed, bool allow_stale = true, double* distance = nullptr, double sight_sigma = 1.0,
-                bool allow_any = false);
+                double sight_var, bool allow_new, double* score = nullptr);
+
+/// match_track's score of one track for a sighting at `at` with variance `sight_var`, and
+/// whether the sighting fits it (never, for a track that could be anywhere).
+double track_score(const PlayerBelief& p, sim::Vec2 at, double sight_var, bool* fits = nullptr);
+
+/// How many standard deviations off a sighting may be and still fit a track.
+inline constexpr double kTrackGate = 3.5;
 
 }  // namespace agents::world_model

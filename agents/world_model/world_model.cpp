@@ -9,6 +9,7 @@
 #include "agents/world_model/motion_variance.hpp"
 #include "agents/world_model/say_codec.hpp"
 #include "agents/world_model/seen_quantities.hpp"
+#include "agents/world_model/sighting_variance.hpp"
 #include "sim/field.hpp"
 
 namespace agents::world_model {
@@ -408,49 +409,54 @@ void WorldModel::see(const AgentInput& in, const sim::See& see) {
   std::array<bool, sim::kTeamSize> mates_taken{}, opps_taken{};
   mates_taken[static_cast<std::size_t>(unum_ - 1)] = true;
   for (const sim::SeenObject& o : see.objects) {
-    if (o.kind == sim::SeenKind::Ball) {
-      if (!ball_seen) ball_.observe(o, me, self_.vel, sp.quantize_step, sp.ball_decay, self_.pos_var, self_.vel_var);
-      ball_seen = true;
-      continue;
-    }
-    if (o.kind != sim::SeenKind::Player || !o.has_dist) continue;
-    const double speed = in.type(0).player_speed_max;
-    // Where the sighting puts its player, for matching it when it does not say who it is.
-    const bool named = o.team_known && o.unum > 0;
-    const Vec2 at = named ? Vec2{} : sighted_position(o, me, sp.quantize_step);
-    int unum = 0;
-    TeamBelief* team = nullptr;
-    std::array<bool, sim::kTeamSize>* taken = nullptr;
-    if (o.team_known) {
-      const bool mate = o.team == side_;
-      team = mate ? &mates_ : &opps_;
-      taken = mate ? &mates_taken : &opps_taken;
-      unum = o.unum > 0 ? o.unum : match_track(*team, *taken, mate ? unum_ : 0, at, speed);
-      if (mate && unum == unum_) continue;
-    } else {
-      // A close (P): whichever team has a track there.
-      double dm = 0.0, dopp = 0.0;
-      const int m = match_track(mates_, mates_taken, unum_, at, speed, false, &dm);
-      const int op = match_track(opps_, opps_taken, 0, at, speed, false, &dopp);
-      if (m != 0 && (op == 0 || dm <= dopp)) {
-        unum = m;
-        team = &mates_;
-        taken = &mates_taken;
-      } else if (op != 0) {
-        unum = op;
-        team = &opps_;
-        taken = &opps_taken;
+    if (o.kind != sim::SeenKind::Ball) continue;
+    if (!ball_seen) ball_.observe(o, me, self_.vel, sp.quantize_step, sp.ball_decay, self_.pos_var, self_.vel_var);
+    ball_seen = true;
+  }
+  // The players: those the see names first, so that the others are matched to the tracks left.
+  for (const bool named_pass : {true, false}) {
+    for (const sim::SeenObject& o : see.objects) {
+      if (o.kind != sim::SeenKind::Player || !o.has_dist) continue;
+      const bool named = o.team_known && o.unum > 0;
+      if (named != named_pass) continue;
+      // Where the sighting puts its player, and how well, for matching it to a track.
+      const Vec2 at = named ? Vec2{} : sighted_position(o, me, sp.quantize_step);
+      const double sight_var =
+          named ? 0.0 : sighting_variance(o, sp.quantize_step, self_.pos_var, self_.vel_var).pos;
+      int unum = 0;
+      TeamBelief* team = nullptr;
+      std::array<bool, sim::kTeamSize>* taken = nullptr;
+      if (o.team_known) {
+        const bool mate = o.team == side_;
+        team = mate ? &mates_ : &opps_;
+        taken = mate ? &mates_taken : &opps_taken;
+        unum = named ? o.unum : match_track(*team, *taken, mate ? unum_ : 0, at, sight_var, true);
+        if (mate && unum == unum_) continue;
+      } else {
+        // Team unknown (a close (P), or beyond team_far_length): whichever team has a track
+        // it fits; none is started for it.
+        double sm = 0.0, sopp = 0.0;
+        const int m = match_track(mates_, mates_taken, unum_, at, sight_var, false, &sm);
+        const int op = match_track(opps_, opps_taken, 0, at, sight_var, false, &sopp);
+        if (m != 0 && (op == 0 || sm <= sopp)) {
+          unum = m;
+          team = &mates_;
+          taken = &mates_taken;
+        } else if (op != 0) {
+          unum = op;
+          team = &opps_;
+          taken = &opps_taken;
+        }
       }
+      if (unum < 1 || unum > sim::kTeamSize || team == nullptr) continue;
+      (*taken)[static_cast<std::size_t>(unum - 1)] = true;
+      const sim::PlayerType& type = team == &mates_ ? in.teammate_type(unum) : in.type(0);
+      observe((*team)[static_cast<std::size_t>(unum - 1)], o, me, self_.vel, sp.quantize_step, self_.pos_var,
+              self_.vel_var, max_velocity_variance(type.player_speed_max * type.player_decay));
     }
-    if (unum < 1 || unum > sim::kTeamSize || team == nullptr) continue;
-    (*taken)[static_cast<std::size_t>(unum - 1)] = true;
-    const sim::PlayerType& type = team == &mates_ ? in.teammate_type(unum) : in.type(0);
-    observe((*team)[static_cast<std::size_t>(unum - 1)], o, me, self_.vel, sp.quantize_step, self_.pos_var,
-            self_.vel_var, max_velocity_variance(type.player_speed_max * type.player_decay));
   }
   if (!ball_seen) ball_.missed(me, view_half_angle(sp), sp.visible_distance);
 }
-
 
 void WorldModel::others_may_kick(const AgentInput& in) {
   if (!ball_.known || play_.mode == PlayMode::BeforeKickOff) return;
