@@ -3,8 +3,10 @@
 // angle come from the seen flags and lines (self_localization.hpp), own velocity and
 // stamina from sense_body, the ball and the other players from their see entries, the play
 // mode and score from the referee's messages. Between sees it dead-reckons from the commands
-// it sent and the counters of sense_body that confirm them, as rcss clients do. With the
-// fullstate message (server::fullstate_l/r) it takes that instead. Global frame throughout.
+// it sent and the counters of sense_body that confirm them, as rcss clients do. Every belief
+// carries the variance of its position and velocity (motion_variance.hpp). Teammates' say
+// messages (say_codec.hpp) are merged where they are more certain than the own belief. With
+// the fullstate message (server::fullstate_l/r) it takes that instead. Global frame throughout.
 #pragma once
 #include <array>
 #include <optional>
