@@ -91,7 +91,10 @@ int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& 
     if (unum == skip || taken[i]) continue;
     bool fits = false;
     const double s = track_score(team[i], at, sight_var, &fits);
-    if (!allow_new && !fits) continue;
+    // A track it does not fit is taken over only if it has not been seen for a while.
+    const PlayerBelief& p = team[i];
+    const bool stale = !p.seen || p.age >= kStaleTrackCycles;
+    if (!fits && !(allow_new && stale)) continue;
     if (best == 0 || s < best_score) {
       best = unum;
       best_score = s;

@@ -71,10 +71,11 @@ sim::Vec2 sighted_position(const sim::SeenObject& seen, const Pose& self, double
 /// is scored by how likely it is to be seen at `at` (a sighting with variance `sight_var` per
 /// coordinate): d²/(2S) + ln S with S the track's position variance plus the sighting's, the
 /// lowest score best (lowest unum on ties). A track fits when d² ≤ kTrackGate²·S. Without
-/// `allow_new`, the best fitting track that has been seen, or 0; with it, the best of all
-/// free tracks, where a track never seen (or unseen long enough to be anywhere) scores as a
-/// player anywhere on the pitch: a sighting far from every fresh track starts or takes over
-/// one of those. `score` (if given) receives the chosen track's score.
+/// `allow_new`, the best fitting track that has been seen, or 0; with it, the best of the
+/// fitting tracks and those unseen for kStaleTrackCycles or more, where a track never seen (or
+/// unseen long enough to be anywhere) scores as a player anywhere on the pitch: a sighting far
+/// from every fresh track starts or takes over one of those, and is left out only when every
+/// free track is fresh and none fits. `score` (if given) receives the chosen track's score.
 int match_track(const TeamBelief& team, const std::array<bool, sim::kTeamSize>& taken, int skip, sim::Vec2 at,
                 double sight_var, bool allow_new, double* score = nullptr);
 
@@ -84,5 +85,7 @@ double track_score(const PlayerBelief& p, sim::Vec2 at, double sight_var, bool* 
 
 /// How many standard deviations off a sighting may be and still fit a track.
 inline constexpr double kTrackGate = 3.5;
+/// A track unseen this many cycles may be taken over by a sighting that does not fit it.
+inline constexpr int kStaleTrackCycles = 5;
 
 }  // namespace agents::world_model

@@ -204,7 +204,7 @@ TEST(Bench, SignatureIsStableRunToRun) {
 // value and names the old and new signatures in its message.
 TEST(Bench, SignatureIsPinned) {
   const pitch::BenchResult b = pitch::run_bench();
-  EXPECT_EQ(fmt::format("{:016x}", b.signature), "b726e07317eb9dcd");
+  EXPECT_EQ(fmt::format("{:016x}", b.signature), "058fa544ae6d7a56");
   // The bench matches score, so goals and the restarts after them are in the signature.
   int goals = 0;
   for (const auto& m : b.matches) goals += m.result.score[0] + m.result.score[1];
