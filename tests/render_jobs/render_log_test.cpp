@@ -270,7 +270,7 @@ TEST(RenderLog, BadRangeAndDirectory) {
 TEST(RenderLog, PitchLog) {
   const TempDir dir("render_log");
   pitch::MatchConfig c;
-  c.seed = 5;
+  c.seed = 13;
   c.log_path = (dir.path / "m.rcg").string();
   c.overrides = {"server::half_time=10", "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"};
   const pitch::MatchResult result = pitch::run_match(c);
@@ -285,7 +285,7 @@ TEST(RenderLog, PitchLog) {
   std::ostringstream messages;
   const pitch::RenderLogReport r = pitch::render_log(o, messages);
   EXPECT_FALSE(r.log_error);
-  // Seed 5 scores in cycle 99: the goal's kick-off is logged at 100, the half-time cycle
+  // Seed 13 scores in cycle 99: the goal's kick-off is logged at 100, the half-time cycle
   // (for which rcssserver and pitch otherwise write no show line).
   EXPECT_EQ(result.score[0] + result.score[1], 1);
   EXPECT_EQ(files_in(o.out_dir), (std::vector<std::string>{"frame-000050-00.png", "frame-000100-00.png",
