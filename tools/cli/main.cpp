@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   pitch::add_taxi_command(app);
   pitch::add_render_command(app);
   pitch::add_stats_command(app);
+  pitch::add_belief_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
