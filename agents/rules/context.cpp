@@ -23,7 +23,7 @@ constexpr int kOpponentBase = sim::kTeamSize;
 constexpr int kOpponentMaxAge = 10;
 /// At most this many of an opponent's unseen cycles count as time it has spent running (each
 /// adds a cycle's run in every direction: the full age would make a stale opponent reach all).
-constexpr int kOpponentAgeCap = 2;
+constexpr int kOpponentAgeCap = 1;
 /// Beyond this distance a positioning run faces its point and dashes straight (the exact
 /// reach model plans the last metres), turning only when more than the tolerance off.
 constexpr double kFarRunDistance = 8.0;

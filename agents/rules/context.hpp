@@ -68,8 +68,9 @@ class Context {
   sim::Vec2 lighthouse() const;
   /// The offside line (own frame): the second-last opponent's x, at least the ball's and 0.
   double offside_x() const { return offside_x_; }
-  /// Our side controls the ball: our fastest gets there no later than theirs.
-  bool we_control() const { return fastest_mate_cycles() <= fastest_opp_cycles(); }
+  /// Our side controls the ball: our fastest gets there before theirs (a tie, a ball both
+  /// can play, is theirs: the safe side).
+  bool we_control() const { return fastest_mate_cycles() < fastest_opp_cycles(); }
 
   /// The race for a ball kicked now from `from` with velocity `vel`: `receiver`'s cycles
   /// (0: our fastest but the kicker) against the opponents' fastest.

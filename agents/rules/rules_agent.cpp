@@ -3,6 +3,7 @@
 #include "agents/rules/plays.hpp"
 #include "agents/rules/thresholds.hpp"
 #include "agents/team_play/vision.hpp"
+#include "agents/world_model/say_policy.hpp"
 #include "sim/field.hpp"
 
 namespace agents::rules {
@@ -69,6 +70,7 @@ void RulesAgent::act(const AgentInput& input, sim::Commands& out) {
       if (auto neck = team_play::choose_neck(f, body)) out.push_back(*neck);
       if (auto view = team_play::choose_view(f)) out.push_back(*view);
     }
+    if (auto say = world_model::say_this_cycle(wm_)) out.push_back(sim::Command::say(*say));
     if (body && body->type == sim::CommandType::Move && f.our_goalie_holds) ++memory_.goalie_moves;
     // Cycles in a row with the ball at the feet in play (play is moved on after kMaxHoldCycles).
     memory_.hold_cycles = f.mode() == PlayMode::PlayOn && f.kickable(f.me()) ? memory_.hold_cycles + 1 : 0;

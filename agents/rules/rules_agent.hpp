@@ -3,6 +3,7 @@
 // when first of the team to the ball by the interception table, else block the carrier, mark,
 // or go to its strategic position. The goalie guards, catches what it may and kicks out; every
 // set play of the referee has its taker (chosen by the table) and positions (agents/team_play).
+// It tells the team what it sees (agents/world_model/say_policy) and hears what they tell.
 // It decides from its own belief (agents/world_model), through the shared skills
 // (agents/skills), so that a planning team on the same belief and skills differs only in how it
 // chooses.
@@ -22,6 +23,7 @@ class RulesAgent final : public Agent {
   explicit RulesAgent(const AgentSetup& setup) : setup_(setup), wm_(setup.side, setup.unum) {}
   void act(const AgentInput& input, sim::Commands& out) override;
   std::unique_ptr<Agent> clone() const override { return std::make_unique<RulesAgent>(*this); }
+  const world_model::WorldModel* belief() const override { return &wm_; }
 
   const Memory& memory() const { return memory_; }
   const world_model::WorldModel& world_model() const { return wm_; }

@@ -6,17 +6,21 @@ namespace agents::rules {
 
 /// A shot is considered within this distance of the goal centre.
 inline constexpr double kShootRange = 28.0;
-/// A shot is taken when every opponent reaches the shot's line this many cycles after the
-/// ball has crossed the goal line (or never).
-inline constexpr int kShotMargin = 1;
-/// Inside this distance a shot with any margin of at least 0 is taken (a rebound beats a loss).
+/// A shot is taken when every opponent reaches the shot's line no earlier than this many
+/// cycles after the ball has crossed the goal line (negative: before; the reach model is
+/// noise-free and the goalie's catch may still fail or be late).
+inline constexpr int kShotMargin = 0;
+/// Within kMidShotRange the margin may be kMidShotMargin, within kCloseShotRange any margin
+/// (a shot from there beats losing the ball in front of the goal).
+inline constexpr double kMidShotRange = 20.0;
+inline constexpr int kMidShotMargin = -2;
 inline constexpr double kCloseShotRange = 12.0;
 
 /// A pass is safe when its receiver gets the ball this many cycles before any opponent.
-inline constexpr int kPassSafety = 2;
+inline constexpr int kPassSafety = 1;
 /// A pass is made when the receiver's place is worth this much more than the kicker's own
 /// (position value, see value_of), or the kicker is pressed.
-inline constexpr double kPassGain = 3.0;
+inline constexpr double kPassGain = 2.0;
 /// Passes to a receiver further than this are not tried (the kick noise grows with distance).
 inline constexpr double kMaxPassDistance = 35.0;
 /// Passes shorter than this are not worth a kick.
@@ -45,7 +49,9 @@ inline constexpr int kDribbleSafety = 2;
 inline constexpr int kInterceptLead = 6;
 /// The second player presses (blocks) the opponent's ball carrier when the ball is behind
 /// this x.
-inline constexpr double kBlockZoneX = 10.0;
+inline constexpr double kBlockZoneX = -25.0;
+/// Defenders mark when the ball is (to be) behind this x.
+inline constexpr double kMarkZoneX = -15.0;
 /// Defenders mark opponents within this distance of their home position.
 inline constexpr double kMarkRadius = 12.0;
 /// A marker stands this far from its opponent, goal-side.

@@ -54,7 +54,7 @@ std::optional<sim::Command> shoot(const Context& c, bool pressed) {
       best_speed = speed;
     }
   }
-  const int needed = dist < kCloseShotRange ? 0 : kShotMargin;
+  const int needed = dist < kCloseShotRange ? -1000 : (dist < kMidShotRange ? kMidShotMargin : kShotMargin);
   if (best_margin < needed) return std::nullopt;
   return c.kick_to(best_target, best_speed);
 }
@@ -78,7 +78,7 @@ std::optional<sim::Command> best_pass(const Context& c, bool pressed) {
   };
   std::vector<Candidate> candidates;
   // Lead the receiver: at its place, and a few metres ahead of it or to either side.
-  static constexpr sim::Vec2 kLeads[] = {{0.0, 0.0}, {4.0, 0.0}, {2.5, 3.0}, {2.5, -3.0}};
+  static constexpr sim::Vec2 kLeads[] = {{0.0, 0.0}, {4.0, 0.0}, {8.0, 0.0}, {2.5, 3.0}, {2.5, -3.0}, {6.0, 5.0}, {6.0, -5.0}};
   for (const PlayerView& m : c.f.mates) {
     if (!m.enabled || m.unum == c.me().unum || m.goalie || m.age > kMaxReceiverAge) continue;
     for (const sim::Vec2 lead : kLeads) {
@@ -111,14 +111,17 @@ std::optional<sim::Command> best_pass(const Context& c, bool pressed) {
 std::optional<sim::Command> play_with_ball(const Context& c) {
   const bool pressed = c.fastest_opp_cycles() <= kPressedCycles;
   if (auto s = shoot(c, pressed)) return s;
-  if (auto p = best_pass(c, pressed)) return p;
-  if (pressed && c.f.ball.x < kClearZoneX) return c.clear();
-  // Dribble towards the goal, or the open direction nearest to it.
   const sim::Vec2 goal{field::kPitchHalfLength, 0.0};
   const double to_goal = (goal - c.me().pos).th();
-  for (const double off : {0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0}) {
-    if (auto d = c.dribble(sim::normalize_angle(to_goal + sim::deg2rad(off)))) return d;
-  }
+  auto dribble_within = [&](std::initializer_list<double> offsets) -> std::optional<sim::Command> {
+    for (const double off : offsets)
+      if (auto d = c.dribble(sim::normalize_angle(to_goal + sim::deg2rad(off)))) return d;
+    return std::nullopt;
+  };
+  if (auto p = best_pass(c, pressed)) return p;
+  if (pressed && c.f.ball.x < kClearZoneX) return c.clear();
+  // Carry the ball on towards the goal, or the open direction nearest to it.
+  if (auto d = dribble_within({0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0})) return d;
   if (c.memory.hold_cycles < kMaxHoldCycles) return c.hold();
   return c.clear();
 }

@@ -78,7 +78,7 @@ std::optional<sim::Command> play_without_ball(const Context& c) {
   if (!c.we_control()) {
     const sim::Vec2 at = c.lighthouse();
     if (at.x < kBlockZoneX && second_fastest_mate(c) == unum) return block(c);
-    if (team_play::role_of(unum).line == Line::Defender && at.x < 0.0)
+    if (team_play::role_of(unum).line == Line::Defender && at.x < kMarkZoneX)
       if (auto m = mark(c)) return m;
   }
   return go_home(c);

@@ -23,6 +23,13 @@ const Shape& shape_of(Layout layout) { return layout == Layout::Attack ? kAttack
 
 /// The defensive line never drops behind this x (in front of the goal area).
 constexpr double kDeepestDefenceX = -44.0;
+/// Defending, the back line stays this far behind the ball and the midfield line this far,
+/// so that the opponent's ball carrier cannot play straight past them.
+constexpr double kDefenceDepth = 14.0;
+constexpr double kMidfieldDepth = 4.0;
+/// Attacking, the forwards wait on the offside line (less the buffer) when it is this close
+/// ahead of their home: they stretch the opponent's defence.
+constexpr double kForwardStretch = 15.0;
 
 }  // namespace
 
@@ -48,8 +55,12 @@ sim::Vec2 home_position(int unum, sim::Vec2 ball, Layout layout) {
   double x = mid_x;
   double spacing = s.mid_spacing;
   if (role.line == Line::Defender) {
-    x = std::max(mid_x - s.mid_to_def, kDeepestDefenceX);
+    x = mid_x - s.mid_to_def;
+    if (layout == Layout::Defend) x = std::min(x, ball.x - kDefenceDepth);
+    x = std::max(x, kDeepestDefenceX);
     spacing = s.def_spacing;
+  } else if (role.line == Line::Midfielder) {
+    if (layout == Layout::Defend) x = std::max(std::min(x, ball.x - kMidfieldDepth), kDeepestDefenceX + 4.0);
   } else if (role.line == Line::Forward) {
     x = mid_x + s.fwd_to_mid;
     spacing = s.fwd_spacing;
@@ -63,6 +74,8 @@ sim::Vec2 strategic_position(int unum, sim::Vec2 ball, Layout layout, double off
   sim::Vec2 p = home_position(unum, ball, layout);
   const Role role = role_of(unum);
   if (role.line == Line::Goalie) return p;
+  if (role.line == Line::Forward && layout == Layout::Attack && offside_x - kOffsideBuffer - p.x < kForwardStretch)
+    p.x = std::max(p.x, offside_x - kOffsideBuffer);
   p.x = std::min(p.x, offside_x - kOffsideBuffer);
   if (role.line == Line::Defender) p.x = std::min(p.x, 0.0);
   if (role.line == Line::Forward) p.x = std::max(p.x, -1.0);
