@@ -12,8 +12,8 @@ inline constexpr double kShootRange = 28.0;
 inline constexpr int kShotMargin = 0;
 /// Within kMidShotRange the margin may be kMidShotMargin, within kCloseShotRange any margin
 /// (a shot from there beats losing the ball in front of the goal).
-inline constexpr double kMidShotRange = 20.0;
-inline constexpr int kMidShotMargin = -2;
+inline constexpr double kMidShotRange = 22.0;
+inline constexpr int kMidShotMargin = -4;
 inline constexpr double kCloseShotRange = 12.0;
 
 /// A pass is safe when its receiver gets the ball this many cycles before any opponent.
@@ -31,7 +31,7 @@ inline constexpr int kMaxReceiverAge = 8;
 inline constexpr double kPassEndSpeed = 0.9;
 
 /// The kicker is pressed when an opponent can reach the ball within this many cycles.
-inline constexpr int kPressedCycles = 3;
+inline constexpr int kPressedCycles = 1;
 /// The ball is cleared instead of held when pressed in our own part of the pitch behind this x.
 inline constexpr double kClearZoneX = -30.0;
 /// The player holds the ball at most this many cycles in a row before it must play it on

@@ -81,9 +81,11 @@ std::optional<sim::Command> best_pass(const Context& c, bool pressed) {
   static constexpr sim::Vec2 kLeads[] = {{0.0, 0.0}, {4.0, 0.0}, {8.0, 0.0}, {2.5, 3.0}, {2.5, -3.0}, {6.0, 5.0}, {6.0, -5.0}};
   for (const PlayerView& m : c.f.mates) {
     if (!m.enabled || m.unum == c.me().unum || m.goalie || m.age > kMaxReceiverAge) continue;
+    // Offside is judged where the receiver stands at the kick: a ball led beyond the line
+    // to an onside receiver (a through ball) is fair.
+    if (m.pos.x > c.offside_x() && m.pos.x > ball.x) continue;
     for (const sim::Vec2 lead : kLeads) {
       const sim::Vec2 target = m.pos + lead;
-      if (target.x > c.offside_x() && target.x > ball.x) continue;  // the receiver would be offside
       if (std::fabs(target.x) > field::kPitchHalfLength - 1.0 || std::fabs(target.y) > field::kPitchHalfWidth - 1.0)
         continue;
       const double dist = (target - ball).r();
@@ -118,10 +120,12 @@ std::optional<sim::Command> play_with_ball(const Context& c) {
       if (auto d = c.dribble(sim::normalize_angle(to_goal + sim::deg2rad(off)))) return d;
     return std::nullopt;
   };
+  // Unpressed, carry the ball on towards the goal while the way is open; else pass it on.
+  if (!pressed)
+    if (auto d = dribble_within({0.0, 20.0, -20.0})) return d;
   if (auto p = best_pass(c, pressed)) return p;
   if (pressed && c.f.ball.x < kClearZoneX) return c.clear();
-  // Carry the ball on towards the goal, or the open direction nearest to it.
-  if (auto d = dribble_within({0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0})) return d;
+  if (auto d = dribble_within({40.0, -40.0, 60.0, -60.0})) return d;
   if (c.memory.hold_cycles < kMaxHoldCycles) return c.hold();
   return c.clear();
 }
