@@ -190,7 +190,7 @@ TEST(Match, PlaysWithTheDebugFullstateOnAndStaysDeterministic) {
 TEST(Bench, SignatureIsStableRunToRun) {
   const pitch::BenchResult a = pitch::run_bench();
   const pitch::BenchResult b = pitch::run_bench();
-  ASSERT_EQ(a.matches.size(), 3u);
+  ASSERT_EQ(a.matches.size(), 5u);
   EXPECT_EQ(a.signature, b.signature);
   for (std::size_t i = 0; i < a.matches.size(); ++i) {
     EXPECT_EQ(a.matches[i].signature, b.matches[i].signature);
@@ -204,12 +204,12 @@ TEST(Bench, SignatureIsStableRunToRun) {
 // value and names the old and new signatures in its message.
 TEST(Bench, SignatureIsPinned) {
   const pitch::BenchResult b = pitch::run_bench();
-  EXPECT_EQ(fmt::format("{:016x}", b.signature), "058fa544ae6d7a56");
+  EXPECT_EQ(fmt::format("{:016x}", b.signature), "d91a6c62c729fd21");
   // The bench matches score, so goals and the restarts after them are in the signature.
   int goals = 0;
   for (const auto& m : b.matches) goals += m.result.score[0] + m.result.score[1];
-  EXPECT_GE(goals, 2);
-  EXPECT_EQ(b.steps, 2500);
+  EXPECT_GE(goals, 3);
+  EXPECT_EQ(b.steps, 4280);
 }
 
 TEST(Match, SavedStatePlaysOn) {

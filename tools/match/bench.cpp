@@ -1,6 +1,8 @@
 #include "tools/match/bench.hpp"
 
 #include <chrono>
+#include <iterator>
+#include <utility>
 
 #include "sim/match.hpp"
 #include "sim/state_hash.hpp"
@@ -9,13 +11,17 @@ namespace pitch {
 
 std::vector<MatchConfig> bench_matches() {
   std::vector<MatchConfig> out;
-  // Seeds whose short matches score (0-1, 1-2, 2-0), so that goals, kick-offs after them and
-  // both teams' attacks are in the signature.
-  for (std::uint64_t seed : {5u, 7u, 12u}) {
+  // chaser vs chaser on seeds whose short matches score, so that goals, kick-offs after them
+  // and both teams' attacks are in the signature; then the rule-based team against the
+  // chaser and against itself, so that every decision of theirs shows too.
+  const std::pair<const char*, const char*> teams[] = {
+      {"chaser", "chaser"}, {"chaser", "chaser"}, {"chaser", "chaser"}, {"rules", "chaser"}, {"rules", "rules"}};
+  const std::uint64_t seeds[] = {5u, 7u, 12u, 3u, 4u};
+  for (std::size_t i = 0; i < std::size(seeds); ++i) {
     MatchConfig c;
-    c.left_team = "chaser";
-    c.right_team = "chaser";
-    c.seed = seed;
+    c.left_team = teams[i].first;
+    c.right_team = teams[i].second;
+    c.seed = seeds[i];
     // Fixed parameters, independent of whatever configs/ holds: the signature must
     // change only when behaviour does.
     c.read_config_files = false;

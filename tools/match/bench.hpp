@@ -25,9 +25,9 @@ struct BenchResult {
   double wall_seconds = 0.0;
 };
 
-/// The bench matches: chaser vs chaser, seeds 5, 7 and 12 (matches with goals for both
-/// sides), 600 cycles each (server::half_time=30, no extra time, no shoot-out), rcss defaults
-/// (no config files), no log.
+/// The bench matches: chaser vs chaser, seeds 5, 7 and 12; rules vs chaser, seed 3; rules vs
+/// rules, seed 4; 600 cycles each (server::half_time=30, no extra time, no shoot-out), rcss
+/// defaults (no config files), no log.
 std::vector<MatchConfig> bench_matches();
 
 /// Plays the bench matches in order and hashes every step's whole simulator state
