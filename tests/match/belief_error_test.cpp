@@ -80,3 +80,24 @@ TEST(BeliefError, ABeliefThatIsNeverUpdatedGivesLargeErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// The rules team's vision keeps the ball in view: in a short match from percepts the ball is
+// rarely unseen for 5 cycles or more, and its belief is good where it was seen.
+TEST(BeliefError, TheRulesTeamKeepsTheBallInView) {
+  pitch::MatchConfig c = short_match(5);
+  c.left_team = "rules";
+  c.right_team = "rules";
+  const pitch::BeliefReport r = pitch::measure_belief(c);
+  EXPECT_EQ(r.without_belief, 0);
+  const auto all = r.errors.summary(BeliefItem::Ball, BeliefSubset::All);
+  const auto old = r.errors.summary(BeliefItem::Ball, BeliefSubset::Unseen5);
+  ASSERT_GT(all.n, 22L * 150);
+  EXPECT_LT(static_cast<double>(old.n) / static_cast<double>(all.n), 0.10);
+  EXPECT_LT(all.median, 0.5);
+  // The team speaks (say_this_cycle), and hears: what it said reached teammates.
+  EXPECT_GT(r.heard, 0);
+}
+
+}  // namespace
