@@ -108,23 +108,33 @@ Context::Context(const OwnFrame& frame, const Memory& mem, const skills::KickAre
   offside_x_ = std::max(second, f.ball.x);
 }
 
-void Context::solve_contenders() {
-  // The ball's path only; players are solved one by one below.
-  table_.build({f.ball, f.ball_vel}, {}, sp());
-  const auto path = table_.ball_path();
+namespace {
+
+// The interceptions of `players` on the ball path of `path` (a table built with no players):
+// exact for every player `exact(i)` says, and for each side's contenders, the players whose
+// lower bound can still beat their side's best exact answer; for the others the lower bound
+// (no plan). A player counts towards its side's best when `leads(i)`. The side's first
+// player and its cycles are the same as if everyone were solved exactly.
+//
+// The bound: no player covers more than player_speed_max a cycle (the step caps the speed),
+// so it needs at least (distance - reach) / speed_max cycles, less its age; `reach` is its
+// whole kickable (or sure catch) reach, larger than the table's buffered goal.
+template <class Exact, class Leads>
+std::vector<skills::Interception> solve_contenders(const skills::InterceptTable& path_table,
+                                                   const std::vector<skills::TablePlayer>& players,
+                                                   const sim::ServerParams& sp, sim::Vec2 ball, Exact exact,
+                                                   Leads leads) {
+  const auto path = path_table.ball_path();
   const skills::TableOptions options;
-  // A lower bound of each player's cycles: no player covers more than player_speed_max a
-  // cycle (the step caps the speed), so it needs at least (distance - reach) / speed_max
-  // cycles, less its age.
-  const int n = static_cast<int>(players_.size());
-  found_.assign(static_cast<std::size_t>(n), skills::Interception{});
+  const int n = static_cast<int>(players.size());
+  std::vector<skills::Interception> found(static_cast<std::size_t>(n));
   std::vector<std::pair<int, int>> order;  // (bound, player)
-  order.reserve(players_.size());
+  order.reserve(players.size());
   for (int i = 0; i < n; ++i) {
-    const skills::TablePlayer& p = players_[static_cast<std::size_t>(i)];
+    const skills::TablePlayer& p = players[static_cast<std::size_t>(i)];
     const sim::PlayerType& type = *p.mover.type;
-    double reach = type.kickable_area(sp().ball_size);
-    if (p.catch_zone) reach = std::max(reach, skills::sure_catch_reach(type, sp()));
+    double reach = type.kickable_area(sp.ball_size);
+    if (p.catch_zone) reach = std::max(reach, skills::sure_catch_reach(type, sp));
     int bound = skills::kUnreachable;
     for (int t = 0; t < static_cast<int>(path.size()); ++t) {
       const double gap = (path[static_cast<std::size_t>(t)] - p.mover.pos).r() - reach;
@@ -135,29 +145,39 @@ void Context::solve_contenders() {
     }
     if (bound == skills::kUnreachable && !path.empty()) {
       const double gap = (path.back() - p.mover.pos).r() - reach;
-      bound = std::max(static_cast<int>(path.size()),
-                       static_cast<int>(std::floor(gap / type.player_speed_max)) - p.age);
+      bound = std::max(static_cast<int>(path.size()), static_cast<int>(std::floor(gap / type.player_speed_max)) - p.age);
     }
-    skills::Interception& it = found_[static_cast<std::size_t>(i)];
+    skills::Interception& it = found[static_cast<std::size_t>(i)];
     it.player = i;
     it.cycles = bound;
-    it.point = path.empty() ? f.ball : path[static_cast<std::size_t>(std::min<int>(bound, static_cast<int>(path.size()) - 1))];
+    it.point = path.empty() ? ball : path[static_cast<std::size_t>(std::min<int>(bound, static_cast<int>(path.size()) - 1))];
     order.emplace_back(bound, i);
   }
   std::stable_sort(order.begin(), order.end());
-  // Exact solves in bound order, per side, while the bound can still beat the side's best.
   int best[2] = {skills::kUnreachable, skills::kUnreachable};
   for (const auto& [bound, i] : order) {
-    const skills::TablePlayer& p = players_[static_cast<std::size_t>(i)];
+    const skills::TablePlayer& p = players[static_cast<std::size_t>(i)];
     int& side_best = best[p.teammate ? 0 : 1];
-    if (!p.self && bound > side_best) continue;
-    skills::Interception it = table_.solve(p, sp(), options);
+    if (!exact(i) && bound > side_best) continue;
+    skills::Interception it = path_table.solve(p, sp, options);
     it.player = i;
-    found_[static_cast<std::size_t>(i)] = it;
-    // The goalie (outside its area) and the locked taker may not count as our fastest.
-    const bool may_lead = !p.teammate || (p.unum != 1 && p.unum != memory.locked_taker);
-    if (may_lead) side_best = std::min(side_best, it.cycles);
+    found[static_cast<std::size_t>(i)] = it;
+    if (leads(i)) side_best = std::min(side_best, it.cycles);
   }
+  return found;
+}
+
+}  // namespace
+
+void Context::solve_contenders() {
+  table_.build({f.ball, f.ball_vel}, {}, sp());
+  found_ = rules::solve_contenders(
+      table_, players_, sp(), f.ball, [&](int i) { return players_[static_cast<std::size_t>(i)].self; },
+      [&](int i) {
+        // The goalie (outside its area) and the locked taker may not count as our fastest.
+        const skills::TablePlayer& p = players_[static_cast<std::size_t>(i)];
+        return !p.teammate || (p.unum != 1 && p.unum != memory.locked_taker);
+      });
 }
 
 const skills::Interception& Context::intercept_of(int index) const {
@@ -173,29 +193,26 @@ sim::Vec2 Context::lighthouse() const {
 }
 
 Race Context::race(sim::Vec2 from, sim::Vec2 vel, int receiver) const {
+  // The kick leaves from where the ball lies now, so nobody takes it at cycle 0 (a player
+  // with it kickable now does not): the race is run on the path from cycle 1, each racer one
+  // cycle older (t + age is unchanged), and one cycle added back.
   std::vector<skills::TablePlayer> racers;
   racers.reserve(sim::kTeamSize + 1);
   for (const skills::TablePlayer& p : players_)
-    if (!p.teammate || p.unum == receiver) racers.push_back(p);
-  skills::InterceptTable t;
-  t.build({from, vel}, racers, sp());
-  // The kick leaves from where the ball lies now: a player that has it kickable now (cycle 0)
-  // does not take it; the race starts one cycle on, on the ball's path from there.
-  std::vector<skills::TablePlayer> late;
-  for (int i = 0; i < static_cast<int>(racers.size()); ++i)
-    if (t.of(i).cycles == 0) late.push_back(racers[static_cast<std::size_t>(i)]);
-  skills::InterceptTable t1;
-  if (!late.empty()) t1.build({from + vel, vel * sp().ball_decay}, late, sp());
-  Race r;
-  int next_late = 0;
-  for (int i = 0; i < static_cast<int>(racers.size()); ++i) {
-    int cycles = t.of(i).cycles;
-    if (cycles == 0) {
-      const int c1 = t1.of(next_late++).cycles;
-      cycles = c1 == skills::kUnreachable ? c1 : c1 + 1;
+    if (!p.teammate || p.unum == receiver) {
+      racers.push_back(p);
+      ++racers.back().age;
     }
-    if (racers[static_cast<std::size_t>(i)].teammate) r.mate = cycles;
-    else r.opp = std::min(r.opp, cycles);
+  skills::InterceptTable path;
+  path.build({from + vel, vel * sp().ball_decay}, {}, sp());
+  const auto found = rules::solve_contenders(
+      path, racers, sp(), from + vel, [&](int i) { return racers[static_cast<std::size_t>(i)].teammate; },
+      [](int) { return true; });
+  Race r;
+  auto later = [](int cycles) { return cycles == skills::kUnreachable ? cycles : cycles + 1; };
+  for (std::size_t i = 0; i < racers.size(); ++i) {
+    if (racers[i].teammate) r.mate = later(found[i].cycles);
+    else r.opp = std::min(r.opp, later(found[i].cycles));
   }
   return r;
 }

@@ -1,6 +1,7 @@
 #include "agents/team_play/vision.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "agents/world_model/action_model.hpp"
@@ -41,28 +42,40 @@ double best_neck_direction(const world_model::OwnFrame& f, const std::optional<s
   const double ball_dist = (ball_next - eye).r();
   const bool must_see_ball = f.ball_age + 1 >= kBallSeeEvery || ball_dist < kNearBallDistance;
 
+  // Each object once: its direction relative to the body after this cycle's command (or
+  // "always seen", inside visible_distance), and the weight of its age.
+  struct Seen {
+    double dir;
+    bool close;
+    double weight;
+  };
+  std::array<Seen, 2 * sim::kTeamSize> objects{};
+  int n = 0;
+  auto add = [&](const world_model::PlayerView& p) {
+    if (!p.enabled || &p == &f.me()) return;
+    const sim::Vec2 to = p.pos + p.vel - eye;
+    const double w = to.r() > kFarPlayer ? 0.5 : 1.0;
+    objects[static_cast<std::size_t>(n++)] = {to.th() - body_next, to.r() < sp.visible_distance,
+                                              w * std::min(p.age + 1, kMaxAge)};
+  };
+  for (const auto& p : f.mates) add(p);
+  for (const auto& p : f.opps) add(p);
+  const sim::Vec2 to_ball = ball_next - eye;
+  const double ball_rel = to_ball.th() - body_next;
+  const bool ball_close = to_ball.r() < sp.visible_distance;
+
   double best_score = -1.0, best = std::clamp(ball_dir, min_neck, max_neck);
   const int steps = static_cast<int>(std::round((max_neck - min_neck) / sim::deg2rad(kNeckStepDeg)));
   for (int i = 0; i <= steps; ++i) {
     const double neck = min_neck + (max_neck - min_neck) * i / std::max(1, steps);
-    auto in_view = [&](sim::Vec2 at) {
-      const sim::Vec2 to = at - eye;
-      if (to.r() < sp.visible_distance) return true;
-      return std::fabs(sim::normalize_angle(to.th() - body_next - neck)) <= inside;
-    };
-    const bool sees_ball = in_view(ball_next);
+    auto in_view = [&](double rel, bool close) { return close || std::fabs(sim::normalize_angle(rel - neck)) <= inside; };
+    const bool sees_ball = in_view(ball_rel, ball_close);
     if (must_see_ball && !sees_ball) continue;
     double score = sees_ball ? kBallWeight * std::min(f.ball_age + 1, kMaxAge) : 0.0;
-    auto add = [&](const world_model::PlayerView& p) {
-      if (p.unum == me.unum && &p == &f.me()) return;
-      if (!p.enabled) return;
-      const sim::Vec2 at = p.pos + p.vel;
-      if (!in_view(at)) return;
-      const double w = (at - eye).r() > kFarPlayer ? 0.5 : 1.0;
-      score += w * std::min(p.age + 1, kMaxAge);
-    };
-    for (const auto& p : f.mates) add(p);
-    for (const auto& p : f.opps) add(p);
+    for (int k = 0; k < n; ++k) {
+      const Seen& o = objects[static_cast<std::size_t>(k)];
+      if (in_view(o.dir, o.close)) score += o.weight;
+    }
     // Ties go to the direction nearer the ball.
     score -= 1e-3 * std::fabs(sim::normalize_angle(neck - ball_dir));
     if (score > best_score) {
