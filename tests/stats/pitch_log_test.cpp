@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::uint64_t kRunSeed = 20261221;
+constexpr std::uint64_t kRunSeed = 24;  // its first three chaser matches have a corner kick and a shoot-out
 
 pitch::BatchConfig batch_with_logs(const fs::path& logs) {
   pitch::BatchConfig c;
