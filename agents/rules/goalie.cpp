@@ -20,8 +20,9 @@ constexpr double kGuardMin = 1.5, kGuardMax = 8.0;
 
 bool may_catch(const Context& c) {
   // A catch outside the area is a catch fault, one after a teammate's kick a back pass
-  // (spec §7.8): only a ball in the area that the opponents played last.
-  return c.f.mode() == sim::PlayMode::PlayOn && c.f.catch_ban == 0 && c.memory.last_touch != c.f.side &&
+  // (spec §7.8): only a ball in the area that the opponents are known to have played last
+  // (not when unsure: a back pass the goalie did not see is still a back pass).
+  return c.f.mode() == sim::PlayMode::PlayOn && c.f.catch_ban == 0 && c.memory.last_touch == sim::opposite(c.f.side) &&
          team_play::in_own_penalty_area(c.f.ball, 0.5);
 }
 

@@ -124,6 +124,9 @@ void RulesAgent::remember(const OwnFrame& f) {
   else if (ours && theirs) m.last_touch = sim::Side::Neutral;
   else if (ours) m.last_touch = f.side;
   else if (theirs) m.last_touch = sim::opposite(f.side);
+  // The ball changed course and nobody was seen at it: someone unseen played it, so whose
+  // touch was last is not known (the goalie then does not catch: it could be a back pass).
+  else if (f.wm->ball().surprised) m.last_touch = sim::Side::Neutral;
 
   if (is_penalty_setup(mode)) {
     m.penalty_goal_x = f.shootout_goal_x != 0.0

@@ -24,6 +24,19 @@ class RulesTest : public StadiumFixture<agents::rules::RulesAgent, &rules_start>
     for (int unum = 1; unum <= sim::kTeamSize; ++unum)
       if (unum != keep) place(slot(side, unum), {-40.0 + 3.0 * unum, side == Side::Left ? 36.0 : -36.0});
   }
+  // The goalie of `side` sees an opponent (its unum 9) on the ball near its goal, then the
+  // opponent steps away and the ball rolls at the goalie: a ball the opponents played last.
+  void shot_at_goalie(Side side) {
+    const double sign = side == Side::Left ? 1.0 : -1.0;
+    const int goalie = slot(side, 1);
+    const int shooter = slot(sim::opposite(side), 9);
+    place(goalie, Vec2{-48.0, 0.0} * sign, side == Side::Left ? 0.0 : 180.0);
+    place(shooter, Vec2{-44.5, 0.3} * sign, side == Side::Left ? 180.0 : 0.0);
+    ball(Vec2{-45.0, 0.3} * sign);
+    act(goalie);
+    place(shooter, Vec2{-40.0, 8.0} * sign, side == Side::Left ? 180.0 : 0.0);
+    ball(Vec2{-47.2, 0.3} * sign, Vec2{-0.5, 0.0} * sign);
+  }
   // Plays cycles until the mode is no longer `mode` (at most `limit`); returns the count.
   int play_while(PlayMode mode, int limit) {
     int cycles = 0;
@@ -76,10 +89,8 @@ TEST_F(RulesTest, KickOffIsTakenAtOnce) {
 TEST_F(RulesTest, GoalieCatchesABallTheOpponentsPlayedInItsArea) {
   for (Side side : {Side::Left, Side::Right}) {
     make(PlayMode::PlayOn);
-    const double sign = side == Side::Left ? 1.0 : -1.0;
     const int goalie = slot(side, 1);
-    place(goalie, Vec2{-48.0, 0.0} * sign, side == Side::Left ? 0.0 : 180.0);
-    ball(Vec2{-47.2, 0.3} * sign, Vec2{-0.5, 0.0} * sign);
+    shot_at_goalie(side);
     const sim::Command c = act_body(goalie);
     ASSERT_EQ(c.type, sim::CommandType::Catch);
     // The catch direction points the area at the ball.
@@ -111,8 +122,7 @@ TEST_F(RulesTest, GoalieNeverCatchesOutsideItsAreaOrATeammatesPass) {
 TEST_F(RulesTest, GoalieFreeKickIsTakenAfterAMoveInsideTheArea) {
   make(PlayMode::PlayOn);
   const int goalie = slot(Side::Left, 1);
-  place(goalie, {-48.0, 0.0}, 0.0);
-  ball({-47.2, 0.3}, {-0.5, 0.0});
+  shot_at_goalie(Side::Left);
   cycle();
   ASSERT_EQ(w().mode, PlayMode::FreeKick_Left);
   ASSERT_EQ(w().ball_holder, goalie);
@@ -166,6 +176,21 @@ TEST_F(RulesTest, OnlyTheFastestTeammateGoesForAFreeBall) {
   int near = 0;
   for (int unum = 1; unum <= sim::kTeamSize; ++unum) near += (pl(slot(Side::Left, unum)).pos - w().ball.pos).r() < 5.0;
   EXPECT_EQ(near, 1);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(RulesTest, GoalieDoesNotCatchWhenItDoesNotKnowWhoPlayedTheBallLast) {
+  // The goalie has seen nobody at the ball: it may have been a teammate's pass.
+  make(PlayMode::PlayOn);
+  const int goalie = slot(Side::Left, 1);
+  park_others(Side::Left, 1);
+  park_others(Side::Right, 0);
+  place(goalie, {-48.0, 0.0}, 0.0);
+  ball({-47.2, 0.3}, {-0.5, 0.0});
+  EXPECT_NE(act_body(goalie).type, sim::CommandType::Catch);
 }
 
 }  // namespace
