@@ -28,6 +28,7 @@ struct Memory {
   int locked_taker = 0;                       ///< set-play taker that must not touch the ball again yet
   int lock_age = 0;
   sim::Side last_touch = sim::Side::Neutral;  ///< side that last played the ball (our goalie aside)
+  int last_touch_age = 0;                     ///< cycles since that touch was seen (or the set play)
   int hold_cycles = 0;                        ///< cycles in a row this player held the ball
   int penalty_kicks = 0;                      ///< our shoot-out kicks so far
   double penalty_goal_x = 0.0;                ///< global x of the shoot-out goal (0 unknown)

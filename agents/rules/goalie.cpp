@@ -18,12 +18,16 @@ constexpr double kMinCatchProbability = 0.6;
 constexpr double kGuardShare = 0.2;
 constexpr double kGuardMin = 1.5, kGuardMax = 8.0;
 
+/// The opponents' touch the goalie saw counts for a catch this many cycles; after that a
+/// teammate may have played the ball unseen (a long pass back rolls for 15 cycles and more).
+constexpr int kTouchMemoryCycles = 10;
+
 bool may_catch(const Context& c) {
   // A catch outside the area is a catch fault, one after a teammate's kick a back pass
-  // (spec §7.8): only a ball in the area that the opponents are known to have played last
-  // (not when unsure: a back pass the goalie did not see is still a back pass).
+  // (spec §7.8): only a ball in the area that the opponents are known to have played last,
+  // and lately (not when unsure: a back pass the goalie did not see is still a back pass).
   return c.f.mode() == sim::PlayMode::PlayOn && c.f.catch_ban == 0 && c.memory.last_touch == sim::opposite(c.f.side) &&
-         team_play::in_own_penalty_area(c.f.ball, 0.5);
+         c.memory.last_touch_age <= kTouchMemoryCycles && team_play::in_own_penalty_area(c.f.ball, 0.5);
 }
 
 }  // namespace

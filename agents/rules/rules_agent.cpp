@@ -119,6 +119,9 @@ void RulesAgent::remember(const OwnFrame& f) {
     if (++m.lock_age > kTakerLockCycles || someone_else) m.locked_taker = 0;
   }
 
+  ++m.last_touch_age;
+  const bool set_play = now == Situation::OurSetPlay || now == Situation::TheirSetPlay;
+  if (set_play || ours || theirs) m.last_touch_age = 0;
   if (now == Situation::OurSetPlay) m.last_touch = f.side;
   else if (now == Situation::TheirSetPlay) m.last_touch = sim::opposite(f.side);
   else if (ours && theirs) m.last_touch = sim::Side::Neutral;

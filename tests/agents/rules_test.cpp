@@ -194,3 +194,29 @@ TEST_F(RulesTest, GoalieDoesNotCatchWhenItDoesNotKnowWhoPlayedTheBallLast) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(RulesTest, GoalieDoesNotCatchOnAnOldTouchOfTheOpponents) {
+  // An opponent plays the ball far out; it rolls slowly into the area for many cycles, in
+  // which a teammate could have played it unseen: the goalie plays it instead of catching.
+  make(PlayMode::PlayOn);
+  const int goalie = slot(Side::Left, 1);
+  const int opponent = slot(Side::Right, 9);
+  park_others(Side::Left, 1);
+  park_others(Side::Right, 0);
+  place(goalie, {-48.0, 0.0}, 0.0);
+  place(opponent, {-19.5, 0.0}, 180.0);
+  ball({-20.0, 0.0});
+  act(goalie);  // the goalie sees the opponent on the ball
+  place(opponent, {-10.0, 30.0}, 180.0);
+  ball({-20.0, 0.0}, {-1.25, 0.0});  // stops near x = -40.8, inside the area
+  bool caught = false;
+  for (int k = 0; k < 60 && !caught; ++k) {
+    cycle();
+    caught = w().ball_holder == goalie;
+  }
+  EXPECT_FALSE(caught);
+}
+
+}  // namespace
