@@ -6,13 +6,13 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "agents/skills/clear.hpp"
 #include "agents/skills/hold.hpp"
 #include "agents/skills/kick_to.hpp"
 #include "sim/player_type.hpp"
+#include "sim/rng.hpp"
 
 namespace {
 
@@ -42,26 +42,25 @@ struct Setting {
     params.player.random_seed = 12345;
     types = sim::generate_player_types(params, 0);
     for (const auto& t : types) areas.push_back(std::make_unique<KickArea>(params.server, t));
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
+    sim::Rng rng(1, 0);
     for (int k = 0; k < 256; ++k) {
       Situation s;
-      s.type = rng() % types.size();
+      s.type = static_cast<std::size_t>(rng.irand(static_cast<int>(types.size())));
       const sim::PlayerType& t = types[s.type];
       s.me.type = &t;
-      s.me.body = 2.0 * sim::kPi * u(rng);
-      s.me.vel = sim::Vec2::polar(0.4 * u(rng), 2.0 * sim::kPi * u(rng));
+      s.me.body = 2.0 * sim::kPi * rng.uniform01();
+      s.me.vel = sim::Vec2::polar(0.4 * rng.uniform01(), 2.0 * sim::kPi * rng.uniform01());
       const double near = t.player_size + params.server.ball_size + 0.02;
       const double far = t.kickable_area(params.server.ball_size) - 0.02;
-      s.ball.pos = sim::Vec2::polar(near + (far - near) * u(rng), 2.0 * sim::kPi * u(rng));
-      s.ball.vel = sim::Vec2::polar(1.5 * u(rng), 2.0 * sim::kPi * u(rng));
-      s.target = KickTarget::toward(2.0 * sim::kPi * u(rng));
-      s.speed = 0.3 + 2.7 * u(rng);
+      s.ball.pos = sim::Vec2::polar(near + (far - near) * rng.uniform01(), 2.0 * sim::kPi * rng.uniform01());
+      s.ball.vel = sim::Vec2::polar(1.5 * rng.uniform01(), 2.0 * sim::kPi * rng.uniform01());
+      s.target = KickTarget::toward(2.0 * sim::kPi * rng.uniform01());
+      s.speed = 0.3 + 2.7 * rng.uniform01();
       if (with_opponents)
         for (int o = 0; o < 3; ++o) {
           Mover m;
-          m.type = &types[rng() % types.size()];
-          m.pos = sim::Vec2::polar(2.0 + 2.0 * u(rng), 2.0 * sim::kPi * u(rng));
+          m.type = &types[static_cast<std::size_t>(rng.irand(static_cast<int>(types.size())))];
+          m.pos = sim::Vec2::polar(2.0 + 2.0 * rng.uniform01(), 2.0 * sim::kPi * rng.uniform01());
           s.opponents.push_back(m);
         }
       situations.push_back(std::move(s));

@@ -6,13 +6,13 @@
 // Run: build/tools/pitch_benchmarks --benchmark_filter=Skills
 #include <benchmark/benchmark.h>
 
-#include <random>
 #include <vector>
 
 #include "agents/skills/intercept_table.hpp"
 #include "agents/skills/nav_to.hpp"
 #include "agents/skills/reach.hpp"
 #include "sim/player_type.hpp"
+#include "sim/rng.hpp"
 
 namespace {
 
@@ -32,8 +32,8 @@ struct Bench {
   std::vector<Situation> near_situations;  ///< the same players within 20 m of the ball
 
   Bench() {
-    std::mt19937 rng(7);
-    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    sim::Rng rng(7, 0);
+    auto uniform = [&](double lo, double hi) { return rng.drand(lo, hi); };
     auto polar = [&](double r_hi) { return sim::Vec2::polar(uniform(0.0, r_hi), uniform(-sim::kPi, sim::kPi)); };
     for (int i = 0; i < kSituations; ++i) {
       Situation s;
@@ -50,7 +50,7 @@ struct Bench {
         p.mover.goalie = k == 0 || k == sim::kTeamSize;
         p.teammate = k < sim::kTeamSize;
         p.self = k == 5;
-        p.age = k == 5 ? 0 : static_cast<int>(rng() % 3);
+        p.age = k == 5 ? 0 : rng.irand(3);
         if (p.mover.goalie)
           p.catch_zone = agents::skills::CatchZone{{k == 0 ? -52.5 : 36.0, -20.16}, {k == 0 ? -36.0 : 52.5, 20.16}};
         s.players.push_back(p);
