@@ -91,19 +91,4 @@ bool is_set_play_taker(const OwnFrame& f, double margin) {
   return taker_distance(f, me) <= taker_distance(f, f.mates[static_cast<std::size_t>(taker - 1)]) + margin;
 }
 
-double offside_line(const OwnFrame& f) {
-  // The two largest opponent x, starting from 0 as the referee does.
-  double first = 0.0, second = 0.0;
-  for (const PlayerView& p : f.opps) {
-    if (!p.enabled) continue;
-    if (p.pos.x > first) {
-      second = first;
-      first = p.pos.x;
-    } else if (p.pos.x > second) {
-      second = p.pos.x;
-    }
-  }
-  return std::max(second, f.ball.x);
-}
-
 }  // namespace agents::chaser

@@ -34,8 +34,5 @@ int set_play_taker(const OwnFrame& f);
 /// beliefs disagree from both waiting for the other.
 bool is_set_play_taker(const OwnFrame& f, double margin);
 
-/// The x our players must stay behind (own frame): max(second-largest opponent x, ball x, 0),
-/// as the offside referee computes it (spec §7.7).
-double offside_line(const OwnFrame& f);
 
 }  // namespace agents::chaser

@@ -10,6 +10,7 @@ using world_model::is_goal_kick;
 using world_model::is_kick_off;
 using world_model::kForgetCycles;
 using world_model::make_own_frame;
+using world_model::offside_line;
 using world_model::OwnFrame;
 using world_model::PlayerView;
 using world_model::Situation;

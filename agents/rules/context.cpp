@@ -94,18 +94,7 @@ Context::Context(const OwnFrame& frame, const Memory& mem, const skills::KickAre
     if (it.reachable() && (fastest_opp_ < 0 || it.cycles < intercept_of(fastest_opp_).cycles)) fastest_opp_ = i;
   }
 
-  // The offside line: the second-last opponent (the goalie counts), at least the ball and 0.
-  double first = 0.0, second = 0.0;
-  for (const PlayerView& p : f.opps) {
-    if (!p.enabled) continue;
-    if (p.pos.x > first) {
-      second = first;
-      first = p.pos.x;
-    } else if (p.pos.x > second) {
-      second = p.pos.x;
-    }
-  }
-  offside_x_ = std::max(second, f.ball.x);
+  offside_x_ = world_model::offside_line(f);
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "agents/world_model/own_frame.hpp"
 
+#include <algorithm>
+
 namespace agents::world_model {
 
 bool OwnFrame::kickable(const PlayerView& p) const {
@@ -72,6 +74,21 @@ OwnFrame make_own_frame(const AgentInput& input, const world_model::WorldModel& 
     v.action = o.action;
   }
   return f;
+}
+
+double offside_line(const OwnFrame& f) {
+  // The two largest opponent x, starting from 0 as the referee does.
+  double first = 0.0, second = 0.0;
+  for (const PlayerView& p : f.opps) {
+    if (!p.enabled) continue;
+    if (p.pos.x > first) {
+      second = first;
+      first = p.pos.x;
+    } else if (p.pos.x > second) {
+      second = p.pos.x;
+    }
+  }
+  return std::max(second, f.ball.x);
 }
 
 }  // namespace agents::world_model

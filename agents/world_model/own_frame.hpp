@@ -68,6 +68,10 @@ struct OwnFrame {
   bool kickable(const PlayerView& p) const;
 };
 
+/// The x our players must stay behind (own frame): max(second-largest opponent x, ball x, 0),
+/// as the offside referee computes it (spec §7.7), from the opponents this view knows.
+double offside_line(const OwnFrame& f);
+
 /// The own-frame view of what `wm` believes (`input` gives the connection facts).
 OwnFrame make_own_frame(const AgentInput& input, const world_model::WorldModel& wm);
 
