@@ -132,3 +132,22 @@ TEST(SkillsCatch, ChanceAgreesWithTheSimulatorsCatch) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(WorldModelOwnFrame, OffsideLineIsTheSecondLastOpponentAtLeastTheBallAndHalfway) {
+  agents::world_model::OwnFrame f;
+  f.ball = {-10.0, 0.0};
+  EXPECT_EQ(agents::world_model::offside_line(f), 0.0);  // nobody known: the half-way line
+  const double xs[] = {48.0, 20.0, 30.0, -5.0};
+  for (std::size_t i = 0; i < std::size(xs); ++i) {
+    f.opps[i].enabled = true;
+    f.opps[i].pos = {xs[i], 0.0};
+  }
+  f.opps[5].pos = {50.0, 0.0};  // not known: left out
+  EXPECT_EQ(agents::world_model::offside_line(f), 30.0);
+  f.ball = {35.0, 0.0};
+  EXPECT_EQ(agents::world_model::offside_line(f), 35.0);
+}
+
+}  // namespace
