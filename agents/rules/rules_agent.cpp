@@ -24,6 +24,25 @@ bool plays_ball(const OwnFrame& f, const PlayerView& p) {
   return d <= area + 0.3 || (p.age == 0 && p.action == 'k' && d <= area + 1.5);
 }
 
+// Whose touch a catch would follow is judged on the safe side of a back pass (spec §7.8).
+// An opponent on the ball played it only on evidence of a touch: the ball changed course, or
+// the opponent was seen kicking or tackling. A forward running alongside a back pass comes
+// within reach of the ball without playing it (counted as its touch, the goalie's catch was a
+// back pass: 4 of the 5 back-pass catches in 200 rules vs rules matches, seed 1).
+bool opponent_touches(const OwnFrame& f, const PlayerView& p) {
+  const bool seen_at_it = p.age == 0 && (p.action == 'k' || p.action == 't');
+  return plays_ball(f, p) && (seen_at_it || f.wm->ball().surprised);
+}
+
+// A teammate may have played the ball: it is on it, or the ball changed course with the
+// teammate near it (a kick from the edge of its area seen late; the fifth of those catches).
+bool mate_may_touch(const OwnFrame& f, const PlayerView& p) {
+  if (p.goalie || p.unum == f.self_unum) return false;
+  if (plays_ball(f, p)) return true;
+  return f.wm->ball().surprised && p.enabled && p.age <= 3 &&
+         (p.pos - f.ball).r() <= p.kickable_area(f.sp().ball_size) + 1.5;
+}
+
 }  // namespace
 
 std::optional<sim::Command> rules_decision(const Context& c) {
@@ -107,9 +126,9 @@ void RulesAgent::remember(const OwnFrame& f) {
   // Who plays the ball now. Our goalie's own touches do not count: only a teammate's kick
   // makes a catch a back pass.
   bool ours = false, theirs = false;
-  for (const PlayerView& p : f.mates) ours = ours || (!p.goalie && p.unum != f.self_unum && plays_ball(f, p));
+  for (const PlayerView& p : f.mates) ours = ours || mate_may_touch(f, p);
   if (!f.me().goalie) ours = ours || f.kickable(f.me());
-  for (const PlayerView& p : f.opps) theirs = theirs || plays_ball(f, p);
+  for (const PlayerView& p : f.opps) theirs = theirs || opponent_touches(f, p);
 
   if (m.locked_taker != 0) {
     bool someone_else = theirs;

@@ -24,7 +24,7 @@ class RulesTest : public StadiumFixture<agents::rules::RulesAgent, &rules_start>
     for (int unum = 1; unum <= sim::kTeamSize; ++unum)
       if (unum != keep) place(slot(side, unum), {-40.0 + 3.0 * unum, side == Side::Left ? 36.0 : -36.0});
   }
-  // The goalie of `side` sees an opponent (its unum 9) on the ball near its goal, then the
+  // The goalie of `side` sees an opponent (its unum 9) kick the ball near its goal, then the
   // opponent steps away and the ball rolls at the goalie: a ball the opponents played last.
   void shot_at_goalie(Side side) {
     const double sign = side == Side::Left ? 1.0 : -1.0;
@@ -33,6 +33,9 @@ class RulesTest : public StadiumFixture<agents::rules::RulesAgent, &rules_start>
     place(goalie, Vec2{-48.0, 0.0} * sign, side == Side::Left ? 0.0 : 180.0);
     place(shooter, Vec2{-44.5, 0.3} * sign, side == Side::Left ? 180.0 : 0.0);
     ball(Vec2{-45.0, 0.3} * sign);
+    sim->execute(shooter, sim::Command::kick(10.0, 0.0));
+    sim->step();
+    changed();
     act(goalie);
     place(shooter, Vec2{-40.0, 8.0} * sign, side == Side::Left ? 180.0 : 0.0);
     ball(Vec2{-47.2, 0.3} * sign, Vec2{-0.5, 0.0} * sign);
@@ -117,6 +120,29 @@ TEST_F(RulesTest, GoalieNeverCatchesOutsideItsAreaOrATeammatesPass) {
   place(back, {-40.0, 10.0}, 180.0);
   ball({-47.2, 0.3}, {-0.5, 0.0});
   EXPECT_NE(act_body(goalie).type, sim::CommandType::Catch);  // a back pass
+}
+
+TEST_F(RulesTest, GoalieDoesNotCatchABackPassThatAnOpponentRunsAlongside) {
+  for (Side side : {Side::Left, Side::Right}) {
+    make(PlayMode::PlayOn);
+    const double sign = side == Side::Left ? 1.0 : -1.0;
+    const double facing = side == Side::Left ? 0.0 : 180.0;
+    const int goalie = slot(side, 1);
+    const int back = slot(side, 3);
+    const int forward = slot(sim::opposite(side), 9);
+    place(goalie, Vec2{-48.0, 0.0} * sign, facing);
+    place(back, Vec2{-45.0, 3.0} * sign, 180.0 - facing);
+    place(forward, Vec2{-38.0, 6.0} * sign, 180.0 - facing);
+    ball(Vec2{-45.5, 3.0} * sign);
+    act(goalie);  // the goalie sees its teammate on the ball
+    // The teammate's pass rolls at the goalie with the opponents' forward beside it, within
+    // its kickable area but never kicking: still a back pass.
+    place(back, Vec2{-40.0, 10.0} * sign, 180.0 - facing);
+    place(forward, Vec2{-46.7, 0.8} * sign, 180.0 - facing);
+    ball(Vec2{-47.2, 0.3} * sign, Vec2{-0.5, 0.0} * sign);
+    ASSERT_LT((pl(forward).pos - w().ball.pos).r(), 1.0);  // the kickable area of type 0: 1.085
+    EXPECT_NE(act_body(goalie).type, sim::CommandType::Catch) << "side " << sim::side_char(side);
+  }
 }
 
 TEST_F(RulesTest, GoalieFreeKickIsTakenAfterAMoveInsideTheArea) {
