@@ -100,10 +100,11 @@ Context::Context(const OwnFrame& frame, const Memory& mem, const skills::KickAre
 namespace {
 
 // The interceptions of `players` on the ball path of `path` (a table built with no players):
-// exact for every player `exact(i)` says, and for each side's contenders, the players whose
-// lower bound can still beat their side's best exact answer; for the others the lower bound
-// (no plan). A player counts towards its side's best when `leads(i)`. The side's first
-// player and its cycles are the same as if everyone were solved exactly.
+// exact for every player `exact(i)` says, and for each side's contenders, the players that
+// can still be as fast as their side's best exact answer; for the others a lower bound (no
+// plan, lower_bound set). A player counts towards its side's best when `leads(i)`. The
+// side's first player and its cycles, and every player as fast, are the same as if everyone
+// were solved exactly.
 //
 // The bound: no player covers more than player_speed_max a cycle (the step caps the speed),
 // so it needs at least (distance - reach) / speed_max cycles, less its age; `reach` is its
@@ -126,8 +127,9 @@ std::vector<skills::Interception> solve_contenders(const skills::InterceptTable&
     if (p.catch_zone) reach = std::max(reach, skills::sure_catch_reach(type, sp));
     int bound = skills::kUnreachable;
     for (int t = 0; t < static_cast<int>(path.size()); ++t) {
-      const double gap = (path[static_cast<std::size_t>(t)] - p.mover.pos).r() - reach;
-      if (gap <= (t + p.age) * type.player_speed_max + 1e-6) {
+      // distance - reach <= run, compared squared (both sides are positive).
+      const double within = reach + (t + p.age) * type.player_speed_max + 1e-6;
+      if ((path[static_cast<std::size_t>(t)] - p.mover.pos).r2() <= within * within) {
         bound = t;
         break;
       }
@@ -139,6 +141,7 @@ std::vector<skills::Interception> solve_contenders(const skills::InterceptTable&
     skills::Interception& it = found[static_cast<std::size_t>(i)];
     it.player = i;
     it.cycles = bound;
+    it.lower_bound = true;
     it.point = path.empty() ? ball : path[static_cast<std::size_t>(std::min<int>(bound, static_cast<int>(path.size()) - 1))];
     order.emplace_back(bound, i);
   }
@@ -147,8 +150,11 @@ std::vector<skills::Interception> solve_contenders(const skills::InterceptTable&
   for (const auto& [bound, i] : order) {
     const skills::TablePlayer& p = players[static_cast<std::size_t>(i)];
     int& side_best = best[p.teammate ? 0 : 1];
-    if (!exact(i) && bound > side_best) continue;
-    skills::Interception it = path_table.solve(p, sp, options);
+    const bool must = exact(i);
+    if (!must && bound > side_best) continue;
+    // Searched no further than the side's best: a player that needs longer cannot be first
+    // of its side (ties are found), so a lower bound does.
+    skills::Interception it = path_table.solve(p, sp, options, must ? skills::kUnreachable : side_best);
     it.player = i;
     found[static_cast<std::size_t>(i)] = it;
     if (leads(i)) side_best = std::min(side_best, it.cycles);
@@ -161,12 +167,23 @@ std::vector<skills::Interception> solve_contenders(const skills::InterceptTable&
 void Context::solve_contenders() {
   table_.build({f.ball, f.ball_vel}, {}, sp());
   found_ = rules::solve_contenders(
-      table_, players_, sp(), f.ball, [&](int i) { return players_[static_cast<std::size_t>(i)].self; },
+      table_, players_, sp(), f.ball, [](int) { return false; },
       [&](int i) {
         // The goalie (outside its area) and the locked taker may not count as our fastest.
         const skills::TablePlayer& p = players_[static_cast<std::size_t>(i)];
         return !p.teammate || (p.unum != 1 && p.unum != memory.locked_taker);
       });
+}
+
+const skills::Interception& Context::self_intercept() const {
+  const int t = table_index_[static_cast<std::size_t>(f.self_unum - 1)];
+  if (t < 0) return kNone;
+  skills::Interception& it = found_[static_cast<std::size_t>(t)];
+  if (it.lower_bound) {
+    it = table_.solve(players_[static_cast<std::size_t>(t)], sp(), skills::TableOptions{});
+    it.player = t;
+  }
+  return it;
 }
 
 const skills::Interception& Context::intercept_of(int index) const {
@@ -232,7 +249,7 @@ std::optional<sim::Command> Context::face(sim::Vec2 target, double tolerance_deg
 }
 
 std::optional<sim::Command> Context::intercept() const {
-  const skills::Interception& it = intercept_of(f.self_unum - 1);
+  const skills::Interception& it = self_intercept();
   if (!it.reachable()) return go_to(table_.ball_path().empty() ? f.ball : table_.ball_path().back(), 0.5, sp().max_dash_power);
   skills::DashPolicy policy;
   policy.power = sp().max_dash_power;

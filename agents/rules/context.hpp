@@ -54,9 +54,12 @@ class Context {
   /// Player `index` as the skills see it: unum-1 for teammates, 11 + unum-1 for opponents.
   const skills::Mover& mover(int index) const { return movers_[static_cast<std::size_t>(index)]; }
   /// The interception of the believed ball by player `index` (as mover()); unreachable for
-  /// a player not known. Exact for oneself and for every player that may be the first of its
-  /// side; for the others (who cannot be) a lower bound of their cycles (no plan).
+  /// a player not known. Exact for every player as fast as the first of its side; for the
+  /// others (who cannot be first) a lower bound of their cycles (lower_bound set, no plan).
   const skills::Interception& intercept_of(int index) const;
+  /// This player's own interception, exact (solved when first asked, if intercept_of has
+  /// only its lower bound).
+  const skills::Interception& self_intercept() const;
   /// Cycles to the believed ball of teammate `unum` (kUnreachable: not known).
   int mate_cycles(int unum) const { return intercept_of(unum - 1).cycles; }
   /// Our fastest to the ball (the goalie only inside its area; the locked taker left out), 0: none.
@@ -106,7 +109,7 @@ class Context {
   std::vector<skills::TablePlayer> players_;
   std::vector<skills::Mover> opponents_;               ///< the known opponents, for the kick skills
   skills::InterceptTable table_;                       ///< the believed ball's path, solved per player
-  std::vector<skills::Interception> found_;            ///< per table player: exact, or the lower bound
+  mutable std::vector<skills::Interception> found_;    ///< per table player: exact, or the lower bound
   bool single_kick_ = false;
   int fastest_mate_ = 0;
   int fastest_opp_ = -1;

@@ -155,7 +155,7 @@ std::optional<sim::Command> their_penalty(const Context& c) {
       const sim::Vec2 away{goal.x + (goal.x > 0.0 ? -30.0 : 30.0), 20.0};
       return c.kick_to(away, c.max_speed(away, 1));
     }
-    if (std::fabs(c.intercept_of(0).point.x - goal.x) < 16.0) return c.intercept();
+    if (std::fabs(c.self_intercept().point.x - goal.x) < 16.0) return c.intercept();
   }
   if (is_penalty_setup(mode) || is_penalty_ready(mode) || is_penalty_taken(mode)) {
     const sim::Vec2 target = goal + (c.f.ball - goal).normalized(1.5);

@@ -110,7 +110,7 @@ void InterceptTable::predict_ball(const BallState& ball, const sim::ServerParams
 }
 
 Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerParams& sp,
-                                   const TableOptions& options) const {
+                                   const TableOptions& options, int max_cycles) const {
   const Mover& m = player.mover;
   const double radius = m.type->kickable_area(sp.ball_size) - options.kick_buffer;
   const bool may_catch = player.catch_zone.has_value() && m.goalie;
@@ -142,7 +142,8 @@ Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerP
   if (path_len_ == 0) return {};
   // Past the path the ball lies still at its last point (unless the path left the pitch).
   const int last = path_len_ - 1 + (path_leaves_pitch_ ? 0 : kReachHorizon);
-  for (int t = 0; t <= last; ++t) {
+  const int searched = std::min(last, max_cycles);
+  for (int t = 0; t <= searched; ++t) {
     const sim::Vec2 p = path_[static_cast<std::size_t>(std::min(t, path_len_ - 1))];
     const int n = t + player.age;
     const sim::Vec2 to = p - m.pos;
@@ -166,7 +167,12 @@ Interception InterceptTable::solve(const TablePlayer& player, const sim::ServerP
     const Reach r = reach_by(m, goal, n, sp, options.policy);
     if (r.reachable()) return found(t, p, goal, r);
   }
-  return {};
+  if (searched == last) return {};
+  Interception bound;
+  bound.cycles = searched + 1;
+  bound.point = path_[static_cast<std::size_t>(std::min(searched + 1, path_len_ - 1))];
+  bound.lower_bound = true;
+  return bound;
 }
 
 void InterceptTable::build(const BallState& ball, std::span<const TablePlayer> players, const sim::ServerParams& sp,

@@ -62,6 +62,7 @@ struct Interception {
   sim::Vec2 point;            ///< the ball's place then
   ReachGoal goal;             ///< where to go: nav_plan_by(mover, goal, cycles) executes it
   Reach reach;                ///< the plan (its cycles ≤ cycles + age)
+  bool lower_bound = false;   ///< cycles is only a lower bound (no plan): the search stopped short
   bool reachable() const { return cycles != kUnreachable; }
 };
 
@@ -82,8 +83,12 @@ class InterceptTable {
   /// The predicted ball positions from now (index = cycle).
   std::span<const sim::Vec2> ball_path() const { return {path_.data(), static_cast<std::size_t>(path_len_)}; }
 
-  /// One player's interception on the path of the last build.
-  Interception solve(const TablePlayer& player, const sim::ServerParams& sp, const TableOptions& options) const;
+  /// One player's interception on the path of the last build. With `max_cycles`, the ball
+  /// cycles after it are not searched: a player that needs more gets the lower bound
+  /// max_cycles + 1 (lower_bound set, no plan; the path's point then), one that can never
+  /// reach the ball kUnreachable.
+  Interception solve(const TablePlayer& player, const sim::ServerParams& sp, const TableOptions& options,
+                     int max_cycles = kUnreachable) const;
 
  private:
   const Interception* pick(int index) const { return index < 0 ? nullptr : &of(index); }

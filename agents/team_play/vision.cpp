@@ -17,6 +17,8 @@ constexpr double kBallWeight = 6.0;
 constexpr int kMaxAge = 20;
 /// Players further than this count half.
 constexpr double kFarPlayer = 30.0;
+/// The most neck directions tried (a neck range of 360° in kNeckStepDeg steps).
+constexpr int kMaxNeckSteps = 36;
 
 double next_body(const world_model::OwnFrame& f, const std::optional<sim::Command>& body) {
   const world_model::PlayerView& me = f.me();
@@ -42,40 +44,49 @@ double best_neck_direction(const world_model::OwnFrame& f, const std::optional<s
   const double ball_dist = (ball_next - eye).r();
   const bool must_see_ball = f.ball_age + 1 >= kBallSeeEvery || ball_dist < kNearBallDistance;
 
-  // Each object once: its direction relative to the body after this cycle's command (or
-  // "always seen", inside visible_distance), and the weight of its age.
-  struct Seen {
-    double dir;
-    bool close;
-    double weight;
+  // The neck directions tried, kNeckStepDeg apart over the neck's range; each object adds
+  // its weight to the directions that keep it inside the cone (|rel - neck| <= inside,
+  // round the circle either way; "always seen" within visible_distance), as a running sum.
+  const int steps = std::clamp(static_cast<int>(std::round((max_neck - min_neck) / sim::deg2rad(kNeckStepDeg))), 1,
+                               kMaxNeckSteps);
+  const double step = (max_neck - min_neck) / steps;
+  std::array<double, kMaxNeckSteps + 2> delta{};
+  auto add = [&](sim::Vec2 to, double weight) {
+    if (to.r() < sp.visible_distance) {
+      delta[0] += weight;
+      delta[static_cast<std::size_t>(steps + 1)] -= weight;
+      return;
+    }
+    const double c = sim::normalize_angle(to.th() - body_next - min_neck);
+    for (const double centre : {c, c + 2.0 * sim::kPi}) {
+      const int lo = std::max(0, static_cast<int>(std::ceil((centre - inside) / step)));
+      const int hi = std::min(steps, static_cast<int>(std::floor((centre + inside) / step)));
+      if (lo > hi) continue;
+      delta[static_cast<std::size_t>(lo)] += weight;
+      delta[static_cast<std::size_t>(hi + 1)] -= weight;
+    }
   };
-  std::array<Seen, 2 * sim::kTeamSize> objects{};
-  int n = 0;
-  auto add = [&](const world_model::PlayerView& p) {
-    if (!p.enabled || &p == &f.me()) return;
-    const sim::Vec2 to = p.pos + p.vel - eye;
-    const double w = to.r() > kFarPlayer ? 0.5 : 1.0;
-    objects[static_cast<std::size_t>(n++)] = {to.th() - body_next, to.r() < sp.visible_distance,
-                                              w * std::min(p.age + 1, kMaxAge)};
-  };
-  for (const auto& p : f.mates) add(p);
-  for (const auto& p : f.opps) add(p);
-  const sim::Vec2 to_ball = ball_next - eye;
-  const double ball_rel = to_ball.th() - body_next;
-  const bool ball_close = to_ball.r() < sp.visible_distance;
+  for (const auto* team : {&f.mates, &f.opps})
+    for (const auto& p : *team) {
+      if (!p.enabled || &p == &f.me()) continue;
+      const sim::Vec2 to = p.pos + p.vel - eye;
+      add(to, (to.r() > kFarPlayer ? 0.5 : 1.0) * std::min(p.age + 1, kMaxAge));
+    }
+  // The ball, on its own (it may have to be seen).
+  std::array<double, kMaxNeckSteps + 2> ball_delta{};
+  delta.swap(ball_delta);
+  add(ball_next - eye, 1.0);
+  delta.swap(ball_delta);
 
   double best_score = -1.0, best = std::clamp(ball_dir, min_neck, max_neck);
-  const int steps = static_cast<int>(std::round((max_neck - min_neck) / sim::deg2rad(kNeckStepDeg)));
+  double players = 0.0, ball_in = 0.0;
   for (int i = 0; i <= steps; ++i) {
-    const double neck = min_neck + (max_neck - min_neck) * i / std::max(1, steps);
-    auto in_view = [&](double rel, bool close) { return close || std::fabs(sim::normalize_angle(rel - neck)) <= inside; };
-    const bool sees_ball = in_view(ball_rel, ball_close);
+    players += delta[static_cast<std::size_t>(i)];
+    ball_in += ball_delta[static_cast<std::size_t>(i)];
+    const double neck = min_neck + step * i;
+    const bool sees_ball = ball_in > 0.5;
     if (must_see_ball && !sees_ball) continue;
-    double score = sees_ball ? kBallWeight * std::min(f.ball_age + 1, kMaxAge) : 0.0;
-    for (int k = 0; k < n; ++k) {
-      const Seen& o = objects[static_cast<std::size_t>(k)];
-      if (in_view(o.dir, o.close)) score += o.weight;
-    }
+    double score = (sees_ball ? kBallWeight * std::min(f.ball_age + 1, kMaxAge) : 0.0) + players;
     // Ties go to the direction nearer the ball.
     score -= 1e-3 * std::fabs(sim::normalize_angle(neck - ball_dir));
     if (score > best_score) {

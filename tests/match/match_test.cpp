@@ -204,12 +204,12 @@ TEST(Bench, SignatureIsStableRunToRun) {
 // value and names the old and new signatures in its message.
 TEST(Bench, SignatureIsPinned) {
   const pitch::BenchResult b = pitch::run_bench();
-  EXPECT_EQ(fmt::format("{:016x}", b.signature), "4d7f059271fcc0f8");
+  EXPECT_EQ(fmt::format("{:016x}", b.signature), "dd7926c8e20c7c24");
   // The bench matches score, so goals and the restarts after them are in the signature.
   int goals = 0;
   for (const auto& m : b.matches) goals += m.result.score[0] + m.result.score[1];
   EXPECT_GE(goals, 3);
-  EXPECT_EQ(b.steps, 4250);
+  EXPECT_EQ(b.steps, 4280);
 }
 
 TEST(Match, SavedStatePlaysOn) {
