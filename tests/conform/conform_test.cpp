@@ -264,3 +264,34 @@ TEST(ConformReplay, NoiseTracesGiveSeededKsSamples) {
 }
 
 }  // namespace
+
+namespace {
+
+// tests/data/rcss/collisions.jsonl was recorded by a server that had read its server.conf
+// (ball vx 1.5 -> 1.4100000000000001 = 1.5 * 0.9400000000000001 in ball_into_player). Replayed
+// with the parameters as that server's conf reader holds them, every player-player and
+// ball-player segment is exact, the off-axis placement (0,-10)/(0.3,-10.1) included; with the
+// nearest doubles that placement is off by 1.1e-16.
+TEST(ConformReplay, CollisionsTraceIsExactWithTheServersConfValues) {
+  const Trace t = read_trace(kRcss + "collisions.jsonl");
+  Options from_conf;
+  from_conf.params_from_conf = true;
+  const FileResult exact = replay_trace(t, from_conf);
+  const FileResult nearest = replay_trace(t, Options{});
+  ASSERT_EQ(exact.segments.size(), nearest.segments.size());
+  int checked = 0;
+  for (std::size_t k = 0; k < exact.segments.size(); ++k) {
+    const SegmentResult& s = exact.segments[k];
+    if (s.segment.rfind("pp_", 0) != 0 && s.segment.find("ball_into") == std::string::npos &&
+        s.segment.find("into_ball") == std::string::npos)
+      continue;
+    ++checked;
+    EXPECT_EQ(s.pos, 0.0) << s.segment;
+    EXPECT_EQ(s.vel, 0.0) << s.segment;
+    if (s.segment == "pp_overlap_placed") EXPECT_GT(nearest.segments[k].pos, 0.0);
+  }
+  EXPECT_EQ(checked, 5);
+  EXPECT_TRUE(exact.pass());
+}
+
+}  // namespace

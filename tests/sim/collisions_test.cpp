@@ -1,4 +1,8 @@
 // Collisions (spec §6.2).
+#include <algorithm>
+#include <cmath>
+
+#include "sim/conf_number.hpp"
 #include "tests/sim/physics_fixture.hpp"
 
 namespace sim::testing {
@@ -61,6 +65,120 @@ TEST_F(CollisionTest, OnlyTheHolderIgnoresAHeldBall) {
   EXPECT_FALSE(player(1).state & BALL_COLLIDE);
   EXPECT_NEAR((player(0).pos - ball().pos).r(), 0.385 + kEps, 1e-12);
   EXPECT_EQ(ball().pos, Vec2(-44.615, 0.0));  // outside play_on the ball stays put
+}
+
+}  // namespace
+}  // namespace sim::testing
+
+// Sustained contact at an angle (spec §6.2). l1 dashes (power 100, body 20 deg) from 4.5 m into
+// a standing l2 along the 20 deg line and keeps pushing it. Off the axes this contact is
+// unstable: an error of one unit in the last place grows about 26 times a cycle (1e-16 at
+// the first contact, 1e-8 seven cycles later; on the x axis it stays at 1e-16). So the
+// replay is exact only with the server's own parameter values: an rcssserver that has read
+// its server.conf holds player_size = 3 * 0.1 = 0.30000000000000004 (sim/conf_number.hpp).
+// The expected states come from rcss's formulas written out here on their own: the two-leg
+// dash (each leg at power 100, the mean of the two leg velocities), the speed cap, decay,
+// and the separation about the midpoint to (sa + sb)/2 + EPS.
+namespace sim::testing {
+namespace {
+
+struct ContactModel {
+  double size;
+  Vec2 a, b, va, vb;
+  static double r(Vec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
+  static Vec2 normalize(Vec2 v, double l) {
+    const double k = l / std::max(r(v), kEps);
+    return {v.x * k, v.y * k};
+  }
+  bool cycle(double body, const PlayerType& t) {
+    const double edp = std::fabs(1.0 * 100.0 * 1.0 * t.dash_power_rate);
+    const Vec2 leg{edp * std::cos(body), edp * std::sin(body)};
+    const Vec2 vl{va.x + leg.x, va.y + leg.y};
+    const Vec2 mean{(vl.x + vl.x) / 2.0, (vl.y + vl.y) / 2.0};
+    const Vec2 accel{mean.x - va.x, mean.y - va.y};
+    va = {va.x + accel.x, va.y + accel.y};
+    const double s = r(va);
+    if (s > t.player_speed_max) va = {va.x * (t.player_speed_max / s), va.y * (t.player_speed_max / s)};
+    a = {a.x + va.x, a.y + va.y};
+    b = {b.x + vb.x, b.y + vb.y};
+    va = {va.x * t.player_decay, va.y * t.player_decay};
+    vb = {vb.x * t.player_decay, vb.y * t.player_decay};
+    bool hit = false;
+    for (int pass = 0; pass < 10; ++pass) {
+      const Vec2 d{a.x - b.x, a.y - b.y};
+      if (d.x * d.x + d.y * d.y >= std::pow(size + size, 2)) break;
+      hit = true;
+      const Vec2 mid{(a.x + b.x) / 2.0, (a.y + b.y) / 2.0};
+      const double len = (size + size) / 2.0 + kEps;
+      const Vec2 oa = normalize({a.x - mid.x, a.y - mid.y}, len);
+      const Vec2 ob = normalize({b.x - mid.x, b.y - mid.y}, len);
+      a = {mid.x + oa.x, mid.y + oa.y};
+      b = {mid.x + ob.x, mid.y + ob.y};
+    }
+    if (hit) {
+      va = {va.x * -0.1, va.y * -0.1};
+      vb = {vb.x * -0.1, vb.y * -0.1};
+    }
+    return hit;
+  }
+};
+
+class OffAxisContactTest : public PhysicsTest {
+ protected:
+  OffAxisContactTest() : PhysicsTest(as_read_from_conf(quiet_params())) {}
+};
+
+TEST_F(OffAxisContactTest, SustainedContactAt20DegreesIsExact) {
+  const PlayerType& t = sim().type_of(player());
+  ASSERT_EQ(t.player_size, 3 * 0.1);  // as the server's conf reader holds 0.3
+  sim().connect(Side::Left, 2);
+  const double body = 20.0 * (kPi / 180.0);
+  const Vec2 l2{0.0, 10.0};
+  const Vec2 l1{l2.x - 4.5 * std::cos(body), l2.y - 4.5 * std::sin(body)};
+  place(1, l2, 90.0);
+  place(0, l1, 20.0);
+  ContactModel m{t.player_size, l1, l2, {0.0, 0.0}, {0.0, 0.0}};
+  int contacts = 0;
+  for (int c = 0; c < 14; ++c) {
+    sim().execute(0, Command::dash(100.0));
+    sim().step();
+    const bool hit = m.cycle(body, t);
+    contacts += hit ? 1 : 0;
+    EXPECT_EQ(hit, player(0).collided_player) << "cycle " << c;
+    EXPECT_EQ(player(0).pos.x, m.a.x) << "cycle " << c;
+    EXPECT_EQ(player(0).pos.y, m.a.y) << "cycle " << c;
+    EXPECT_EQ(player(1).pos.x, m.b.x) << "cycle " << c;
+    EXPECT_EQ(player(1).pos.y, m.b.y) << "cycle " << c;
+    EXPECT_EQ(player(0).vel.x, m.va.x) << "cycle " << c;
+    EXPECT_EQ(player(0).vel.y, m.va.y) << "cycle " << c;
+  }
+  EXPECT_EQ(contacts, 10);  // contact from the fifth cycle on
+}
+
+// The same run with player_size 0.3, the nearest double, drifts off the model: the property
+// the exact test above depends on.
+TEST_F(CollisionTest, OffAxisContactAmplifiesOneUlpOfSize) {
+  const PlayerType& t = sim().type_of(player());
+  ASSERT_EQ(t.player_size, 0.3);
+  sim().connect(Side::Left, 2);
+  const double body = 20.0 * (kPi / 180.0);
+  const Vec2 l2{0.0, 10.0};
+  const Vec2 l1{l2.x - 4.5 * std::cos(body), l2.y - 4.5 * std::sin(body)};
+  place(1, l2, 90.0);
+  place(0, l1, 20.0);
+  ContactModel m{3 * 0.1, l1, l2, {0.0, 0.0}, {0.0, 0.0}};
+  double first = 0.0, last = 0.0;
+  for (int c = 0; c < 12; ++c) {
+    sim().execute(0, Command::dash(100.0));
+    sim().step();
+    m.cycle(body, t);
+    const double err = std::max(std::fabs(player(0).pos.x - m.a.x), std::fabs(player(0).pos.y - m.a.y));
+    if (c == 4) first = err;  // the first contact
+    last = err;
+  }
+  EXPECT_GT(first, 0.0);
+  EXPECT_LT(first, 1e-15);
+  EXPECT_GT(last, 1e-9);  // seven cycles of contact later
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ void add_conform_command(CLI::App& app) {
   cmd->add_option("--noise-seed", args->options.noise_seed,
                   "noise-on traces: repetition k runs with physics seed noise-seed + k")
       ->capture_default_str();
+  cmd->add_flag("--params-from-conf", args->options.params_from_conf,
+                "the server had read its own server.conf: replay the header's parameters as rcssserver's "
+                "conf reader holds them (0.94 -> 0.9400000000000001); tests/data/rcss/collisions.jsonl is one");
   cmd->callback([args] {
     const int rc = conform::run_conform(args->paths, args->options, args->json, args->failures_only, std::cout,
                                         std::cerr);

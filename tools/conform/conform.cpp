@@ -24,6 +24,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "sim/conf_number.hpp"
 #include "sim/match.hpp"
 #include "sim/perceive.hpp"
 #include "sim/text/percept_text.hpp"
@@ -376,7 +377,9 @@ FileResult replay_trace(const Trace& t, const Options& options) {
 
   sim::SimulatorOptions sim_options;
   sim_options.referee_enabled = t.referee_enabled;
-  sim::Simulator simulator(t.params, std::vector<sim::PlayerType>{t.type0}, t.seed, sim_options);
+  const sim::Params params = options.params_from_conf ? sim::as_read_from_conf(t.params) : t.params;
+  const sim::PlayerType type0 = options.params_from_conf ? sim::default_player_type(params) : t.type0;
+  sim::Simulator simulator(params, std::vector<sim::PlayerType>{type0}, t.seed, sim_options);
   bool named[2] = {false, false};
   for (const TracePlayer& p : t.players) {
     const int side = sim::side_index(p.side);

@@ -24,6 +24,11 @@ struct Options {
   /// Noise-on traces: the physics stream is reseeded at the start of repetition k with
   /// seed noise_seed + k, so every run gives the same samples.
   std::uint64_t noise_seed = 0x7069746368ull;  // "pitch"
+  /// The traces were recorded by a server that had read its own server.conf (every start
+  /// after the first one that wrote it): the header's parameters are replayed as rcssserver's
+  /// conf reader holds them (sim::as_read_from_conf: 0.94 -> 0.9400000000000001), type 0
+  /// derived from those. tests/data/rcss/collisions.jsonl is such a trace.
+  bool params_from_conf = false;
 };
 
 /// The largest or first error of a segment, for the report.
