@@ -6,7 +6,10 @@
 
 #include "sim/fullstate.hpp"
 #include "sim/hear.hpp"
+#include "sim/referee/referee.hpp"
 #include "sim/see.hpp"
+
+#include <span>
 
 namespace sim {
 
@@ -20,10 +23,19 @@ void Perception::sense(Simulator& sim) {
   const std::vector<RefereeMessage> announcements = sim.take_announcements();
   // The range test of hear measures at the time of the says, before the step moved anyone.
   const std::array<Vec2, kNumPlayers>& say_pos = sim.say_positions();
+  // The substitutions made since the last sense, told to every player (teammates learn the type).
+  std::span<const referee::Substitution> subs;
+  if (const Referee* ref = sim.referee()) {
+    const std::vector<referee::Substitution>& all = ref->substitutions();
+    if (substitutions_delivered_ > all.size()) substitutions_delivered_ = 0;  // taken by someone else
+    subs = std::span<const referee::Substitution>(all).subspan(substitutions_delivered_);
+    substitutions_delivered_ = all.size();
+  }
 
   for (int slot = 0; slot < kNumPlayers; ++slot) {
     Percept& p = percepts_[static_cast<std::size_t>(slot)];
     Rng& rng = see_rng_[static_cast<std::size_t>(slot)];
+    p.player_types.clear();
     p.referee.clear();
     p.hears.clear();
     // Take back the last see's storage, so this cycle's see reuses its capacity.
@@ -37,6 +49,12 @@ void Perception::sense(Simulator& sim) {
       p.fullstate.reset();
       p.sense_body = SenseBody{};
       continue;
+    }
+    if (player.version >= 7) {
+      for (const referee::Substitution& s : subs) {
+        const Player& changed = sim.world().at(s.slot);
+        p.player_types.push_back({changed.unum, changed.side == player.side ? s.type : -1});
+      }
     }
     append_referee_hears(announcements, p.referee);
     p.sense_body = make_sense_body(sim, slot);

@@ -36,6 +36,8 @@ class Perception {
 
  private:
   std::array<Rng, kNumPlayers> see_rng_;
+  /// How many of the referee's substitutions have been delivered (the referee keeps them).
+  std::size_t substitutions_delivered_ = 0;
   std::array<Percept, kNumPlayers> percepts_;
   /// Per player, the storage of the last see, reused so that building a see does not allocate.
   std::array<See, kNumPlayers> see_storage_;

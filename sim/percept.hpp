@@ -126,11 +126,22 @@ struct FullState {
 
 // ----------------------------------------------------------------------------------------
 
+/// A substitution told to a player: (change_player_type UNUM TYPE) when the substituted player
+/// is a teammate, (change_player_type UNUM) when it is an opponent (type -1). rcssserver sends
+/// it at once to every enabled player of version 7 or later, so it comes before the referee's
+/// message of the kick-off that made it (spec rcss-protocol §2.4).
+struct PlayerTypeChange {
+  int unum = 0;
+  int type = -1;  ///< -1: an opponent, not told the type
+  bool operator==(const PlayerTypeChange&) const = default;
+};
+
 /// Everything one player receives after one step, in the order a v19 client gets it in synch
 /// mode: the referee messages (sent at once when announced, so before the sense_body), the
 /// sense_body, fullstate (if on), the player and coach messages queued for this cycle, then see
 /// when due.
 struct Percept {
+  std::vector<PlayerTypeChange> player_types;  ///< substitutions since the last step
   std::vector<Hear> referee;
   SenseBody sense_body;
   std::optional<FullState> fullstate;

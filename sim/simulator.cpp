@@ -314,8 +314,12 @@ void Simulator::trainer_move_player(int slot, Vec2 pos, std::optional<double> bo
     // rcss clamps the trainer's angle into [minmoment, maxmoment] and does not normalise it:
     // a trainer (move (player Right 2) -35 -2 185 0 0) then (kick 100 0) left the player with
     // body 180 in rcssserver 19.0.0 (its sense_body said (speed 0 -180) and the ball ran exactly
-    // along -x), where normalising gave -175 (spec rcss-protocol §6.3). The ball's move takes no
-    // angle, and the players' own move has none.
+    // along -x), where normalising gave -175 (spec rcss-protocol §6.3). The same rule holds for
+    // every move that takes an angle, as rcssserver's source shows: the trainer's and the
+    // monitor's (move (player T U) x y ang ...) clamp ang into [minmoment, maxmoment], then
+    // convert to radians, and nothing normalises the body later; the monitor's
+    // (dispplayer side unum x y ang) converts its integer angle without clamping. A ball's move
+    // parses the angle field and ignores it; the players' own move has none.
     const double clamped = std::clamp(*body_deg, model_->params.server.minmoment, model_->params.server.maxmoment);
     p.body = p.body_pending = deg2rad(clamped);
   }

@@ -102,6 +102,8 @@ class Core {
   Side penalty_winner() const { return penalty_winner_; }
   /// Type changes made since the last call.
   std::vector<Substitution> take_substitutions();
+  /// Type changes made and not taken, oldest first (left in place).
+  const std::vector<Substitution>& substitutions() const { return substitutions_; }
 
   // --- stadium services -----------------------------------------------------
   void collisions() { stadium_.collisions(); }

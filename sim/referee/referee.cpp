@@ -44,5 +44,6 @@ void Referee::kick_off() { core_->kick_off(); }
 Side Referee::kick_off_side() const { return core_->kick_off_side(); }
 Side Referee::penalty_winner() const { return core_->penalty_winner(); }
 std::vector<referee::Substitution> Referee::take_substitutions() { return core_->take_substitutions(); }
+const std::vector<referee::Substitution>& Referee::substitutions() const { return core_->substitutions(); }
 
 }  // namespace sim

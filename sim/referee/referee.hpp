@@ -57,6 +57,8 @@ class Referee {
   /// The type changes of the first kick-off's automatic assignment (spec §2.4) made since the
   /// last call: the simulator owes (change_player_type ...) messages for them.
   std::vector<referee::Substitution> take_substitutions();
+  /// The same changes, left in place (the perception delivers each once, sim/perceive.hpp).
+  const std::vector<referee::Substitution>& substitutions() const;
 
   /// The machinery, for tests and tools that inspect referee state.
   referee::Core& core() { return *core_; }

@@ -26,6 +26,9 @@ std::string format_sense_body(const SenseBody& s, int version = 19);
 /// message that starts with '(' is a CLang message and is written without quotes.
 std::string format_hear(const Hear& h);
 
+/// (change_player_type UNUM TYPE) for a teammate, (change_player_type UNUM) for an opponent.
+std::string format_player_type_change(const PlayerTypeChange& c);
+
 /// (fullstate T ...) in the layout of protocol `version` (v8 and later; spec §8.8).
 std::string format_fullstate(const FullState& f, int version = 19);
 

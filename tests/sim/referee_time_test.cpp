@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "referee_fixture.hpp"
+#include "sim/perceive.hpp"
+#include "sim/text/percept_text.hpp"
 
 namespace referee_test {
 namespace {
@@ -198,6 +200,44 @@ TEST_F(RefereeTypes, NoAssignmentAfterTimeZero) {
   sim->kick_off();
   EXPECT_EQ(w().mode, PlayMode::KickOff_Right);
   for (int u = 1; u <= 3; ++u) EXPECT_EQ(w().player(Side::Left, u).type, 0);
+}
+
+}  // namespace
+}  // namespace referee_test
+
+namespace referee_test {
+namespace {
+using sim::Perception;
+using sim::Percept;
+using sim::PlayerTypeChange;
+
+// The first kick-off's substitutions reach the clients once, as rcssserver's
+// broadcastSubstitution sends them: teammates learn the type, opponents only the unum, clients
+// before v7 nothing.
+TEST_F(RefereeTypes, SubstitutionsAreToldOnceTeammatesLearnTheType) {
+  add(Side::Left, 1, -3.0, 30.0, true);
+  add(Side::Left, 2, -6.0, 30.0);
+  add(Side::Left, 3, -9.0, 30.0);
+  add(Side::Right, 1, 10.0, 30.0, true);
+  sim->connect(Side::Right, 2, false, 6);  // an old client
+  Perception perception(1);
+  sim->kick_off();
+  sim->step();
+  perception.sense(*sim);
+  const Percept& l1 = perception.percept(sim::slot_of(Side::Left, 1));
+  const Percept& r1 = perception.percept(sim::slot_of(Side::Right, 1));
+  const Percept& r2 = perception.percept(sim::slot_of(Side::Right, 2));
+  // Left 2 and 3 get types 1 and 2 (the goalie keeps 0); Right 2 gets 1.
+  const std::vector<PlayerTypeChange> to_left{{2, 1}, {3, 2}, {2, -1}};
+  const std::vector<PlayerTypeChange> to_right{{2, -1}, {3, -1}, {2, 1}};
+  EXPECT_EQ(l1.player_types, to_left);
+  EXPECT_EQ(r1.player_types, to_right);
+  EXPECT_TRUE(r2.player_types.empty());
+  EXPECT_EQ(sim::format_player_type_change(l1.player_types[0]), "(change_player_type 2 1)");
+  EXPECT_EQ(sim::format_player_type_change(r1.player_types[0]), "(change_player_type 2)");
+  sim->step();
+  perception.sense(*sim);
+  EXPECT_TRUE(perception.percept(sim::slot_of(Side::Left, 1)).player_types.empty());  // told once
 }
 
 }  // namespace
