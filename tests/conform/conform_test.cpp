@@ -288,7 +288,9 @@ TEST(ConformReplay, CollisionsTraceIsExactWithTheServersConfValues) {
     ++checked;
     EXPECT_EQ(s.pos, 0.0) << s.segment;
     EXPECT_EQ(s.vel, 0.0) << s.segment;
-    if (s.segment == "pp_overlap_placed") EXPECT_GT(nearest.segments[k].pos, 0.0);
+    if (s.segment == "pp_overlap_placed") {
+      EXPECT_GT(nearest.segments[k].pos, 0.0);
+    }
   }
   EXPECT_EQ(checked, 5);
   EXPECT_TRUE(exact.pass());
