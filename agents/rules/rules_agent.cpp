@@ -25,11 +25,11 @@ bool plays_ball(const OwnFrame& f, const PlayerView& p) {
 }
 
 // Whose touch a catch would follow is judged on the safe side of a back pass (spec §7.8).
-// An opponent on the ball played it only on evidence of a touch: the ball changed course, or
-// the opponent was seen kicking or tackling. A forward running alongside a back pass comes
+// A player on the ball played it only on evidence of a touch: the ball changed course, or the
+// player was seen kicking or tackling. An opponent's forward running alongside a back pass comes
 // within reach of the ball without playing it (counted as its touch, the goalie's catch was a
 // back pass: 4 of the 5 back-pass catches in 200 rules vs rules matches, seed 1).
-bool opponent_touches(const OwnFrame& f, const PlayerView& p) {
+bool touches(const OwnFrame& f, const PlayerView& p) {
   const bool seen_at_it = p.age == 0 && (p.action == 'k' || p.action == 't');
   return plays_ball(f, p) && (seen_at_it || f.wm->ball().surprised);
 }
@@ -128,11 +128,14 @@ void RulesAgent::remember(const OwnFrame& f) {
   bool ours = false, theirs = false;
   for (const PlayerView& p : f.mates) ours = ours || mate_may_touch(f, p);
   if (!f.me().goalie) ours = ours || f.kickable(f.me());
-  for (const PlayerView& p : f.opps) theirs = theirs || opponent_touches(f, p);
+  for (const PlayerView& p : f.opps) theirs = theirs || touches(f, p);
 
   if (m.locked_taker != 0) {
+    // Released by another player's touch, on the same evidence as an opponent's: a teammate
+    // standing by the kicked ball does not release it (a kick-in taker that played on next
+    // to one made the one free-kick fault in 40 rules vs rules matches, batch seed 101).
     bool someone_else = theirs;
-    for (const PlayerView& p : f.mates) someone_else = someone_else || (p.unum != m.locked_taker && plays_ball(f, p));
+    for (const PlayerView& p : f.mates) someone_else = someone_else || (p.unum != m.locked_taker && touches(f, p));
     const PlayerView& taker = f.mates[static_cast<std::size_t>(m.locked_taker - 1)];
     if (f.wm->ball().surprised && m.lock_age > 2 && (f.ball - taker.pos).r() > 3.0) someone_else = true;
     if (++m.lock_age > kTakerLockCycles || someone_else) m.locked_taker = 0;

@@ -140,9 +140,14 @@ std::string format_sense_body(const SenseBody& s, int v) {
 }
 
 std::string format_player_type_change(const PlayerTypeChange& c) {
-  std::string out = "(change_player_type " + std::to_string(c.unum);
-  if (c.type >= 0) out += " " + std::to_string(c.type);
-  return out + ")";
+  std::string out = "(change_player_type ";
+  append_int(out, c.unum);
+  if (c.type >= 0) {
+    out += ' ';
+    append_int(out, c.type);
+  }
+  out += ')';
+  return out;
 }
 
 std::string format_hear(const Hear& h) {

@@ -77,6 +77,30 @@ TEST_F(RulesTest, EverySetPlayIsTakenBeforeTheDropBallTimerWithoutAFault) {
   }
 }
 
+TEST_F(RulesTest, ASetPlayTakerStaysOffTheBallATeammateOnlyStandsBy) {
+  make(PlayMode::PlayOn);
+  park_others(Side::Left, 9);
+  park_others(Side::Right, 0);
+  const int taker = slot(Side::Left, 9);
+  const int mate = slot(Side::Left, 6);
+  place(taker, {0.3, -33.6}, 0.0);
+  ball({0.8, -34.0});
+  sim->trainer_change_mode(PlayMode::KickIn_Left);
+  changed();
+  ASSERT_LT(play_while(PlayMode::KickIn_Left, 200), 200);
+  ASSERT_EQ(w().mode, PlayMode::PlayOn);
+  // The kicked ball at the taker's feet, a teammate beside it that has not touched it: the
+  // taker's second touch would be a free-kick fault.
+  const Vec2 at = pl(taker).pos + Vec2{0.6, 0.0};
+  ball(at);
+  place(mate, at + Vec2{0.0, 1.0}, 90.0);
+  EXPECT_NE(act_body(taker).type, sim::CommandType::Kick);
+  for (int k = 0; k < 30; ++k) {
+    cycle();
+    ASSERT_NE(w().mode, PlayMode::Free_Kick_Fault_Left) << "cycle " << k;
+  }
+}
+
 TEST_F(RulesTest, KickOffIsTakenAtOnce) {
   make(PlayMode::BeforeKickOff);
   // The players move to their kick-off places first (the kick-off taker into the circle).
