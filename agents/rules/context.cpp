@@ -145,7 +145,7 @@ std::vector<skills::Interception> solve_contenders(const skills::InterceptTable&
     it.point = path.empty() ? ball : path[static_cast<std::size_t>(std::min<int>(bound, static_cast<int>(path.size()) - 1))];
     order.emplace_back(bound, i);
   }
-  std::stable_sort(order.begin(), order.end());
+  std::sort(order.begin(), order.end());  // (bound, player): no two alike
   int best[2] = {skills::kUnreachable, skills::kUnreachable};
   for (const auto& [bound, i] : order) {
     const skills::TablePlayer& p = players[static_cast<std::size_t>(i)];

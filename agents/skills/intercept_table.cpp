@@ -84,7 +84,7 @@ class RangeBound {
   double effort_top_;
   double covered_ = 0.0;
   int cycles_ = 0;
-  std::array<double, kRecordedCycles> accel_{};  ///< the acceleration bound of each cycle
+  std::array<double, kRecordedCycles> accel_;  ///< the acceleration bound of each cycle (written as upto steps)
 };
 
 }  // namespace
