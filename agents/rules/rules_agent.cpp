@@ -29,9 +29,14 @@ bool plays_ball(const OwnFrame& f, const PlayerView& p) {
 // player was seen kicking or tackling. An opponent's forward running alongside a back pass comes
 // within reach of the ball without playing it (counted as its touch, the goalie's catch was a
 // back pass: 4 of the 5 back-pass catches in 200 rules vs rules matches, seed 1).
+// A course change right after one's own kick is no evidence of another's touch (the kick's
+// noise, or a belief of the ball off before it: a kick-in taker released so by the teammate
+// beside it made one of the 2 free-kick faults in 200 rules vs rules matches, seed 1).
+bool course_changed_by_another(const OwnFrame& f) { return f.wm->ball().surprised && !f.wm->kicked(); }
+
 bool touches(const OwnFrame& f, const PlayerView& p) {
   const bool seen_at_it = p.age == 0 && (p.action == 'k' || p.action == 't');
-  return plays_ball(f, p) && (seen_at_it || f.wm->ball().surprised);
+  return plays_ball(f, p) && (seen_at_it || course_changed_by_another(f));
 }
 
 // A teammate may have played the ball: it is on it, or the ball changed course with the
@@ -39,7 +44,7 @@ bool touches(const OwnFrame& f, const PlayerView& p) {
 bool mate_may_touch(const OwnFrame& f, const PlayerView& p) {
   if (p.goalie || p.unum == f.self_unum) return false;
   if (plays_ball(f, p)) return true;
-  return f.wm->ball().surprised && p.enabled && p.age <= 3 &&
+  return course_changed_by_another(f) && p.enabled && p.age <= 3 &&
          (p.pos - f.ball).r() <= p.kickable_area(f.sp().ball_size) + 1.5;
 }
 

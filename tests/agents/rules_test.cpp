@@ -101,6 +101,29 @@ TEST_F(RulesTest, ASetPlayTakerStaysOffTheBallATeammateOnlyStandsBy) {
   }
 }
 
+TEST_F(RulesTest, ASetPlayTakersOwnKickIsNoTouchOfTheTeammateBesideTheBall) {
+  // From percepts: right after the taker's kick the ball turns up where the taker's belief did
+  // not expect it (as after the kick's noise), a teammate beside it. The ball changed course,
+  // but by the taker's own kick: the teammate did not touch it and the taker stays off it.
+  params = quiet_params(false);
+  make(PlayMode::PlayOn);
+  park_others(Side::Left, 9);
+  park_others(Side::Right, 0);
+  const int taker = slot(Side::Left, 9);
+  const int mate = slot(Side::Left, 6);
+  place(taker, {0.3, -33.6}, 0.0);
+  ball({0.8, -34.0});
+  sim->trainer_change_mode(PlayMode::KickIn_Left);
+  changed();
+  ASSERT_LT(play_while(PlayMode::KickIn_Left, 200), 200);
+  ASSERT_EQ(w().mode, PlayMode::PlayOn);
+  const Vec2 ahead = Vec2::polar(1.0, pl(taker).body + pl(taker).neck);
+  const Vec2 at = pl(taker).pos + ahead * 0.6;
+  ball(at, ahead * 0.1);
+  place(mate, at + ahead * 0.8, 0.0);
+  EXPECT_NE(act_body(taker).type, sim::CommandType::Kick);
+}
+
 TEST_F(RulesTest, KickOffIsTakenAtOnce) {
   make(PlayMode::BeforeKickOff);
   // The players move to their kick-off places first (the kick-off taker into the circle).
