@@ -9,21 +9,27 @@
 namespace sim {
 namespace {
 
-/// Separates a and b symmetrically about their midpoint to distance (sa + sb) + 2 EPS.
+/// Separates a and b symmetrically about their midpoint to distance (sa + sb) + 2 EPS, as
+/// rcss's calcCollisionPos does, operation for operation: both on top of each other (equal,
+/// or each within EPS of the midpoint) at a random angle and its opposite; then, while
+/// rounding leaves them closer than sa + sb (squared distances compared), each offset
+/// renormalised to 1.0001 times its length, at most 10 times.
 void separate(Vec2 a, double sa, Vec2 b, double sb, Rng& rng, Vec2& target_a, Vec2& target_b) {
-  const Vec2 m = (a + b) * 0.5;
-  const double len = (sa + sb) * 0.5 + kEps;
-  Vec2 off_a, off_b;
-  if ((a - b).r() < kEps) {
-    off_a = Vec2::polar(len, rng.drand(-kPi, kPi));
-    off_b = -off_a;
+  const Vec2 m = (a + b) / 2.0;
+  const double len = (sa + sb) / 2.0 + kEps;
+  Vec2 off_a = a - m, off_b = b - m;
+  if (a == b || (off_a.r() < kEps && off_b.r() < kEps)) {
+    const double angle = rng.drand(-kPi, kPi);
+    off_a = Vec2::polar(len, angle);
+    off_b = Vec2::polar(len, normalize_angle(angle + kPi));
   } else {
-    off_a = (a - m).normalized(len);
-    off_b = (b - m).normalized(len);
+    off_a = off_a.normalized(len);
+    off_b = off_b.normalized(len);
   }
-  for (int k = 0; k < 10 && ((m + off_a) - (m + off_b)).r() < sa + sb; ++k) {
-    off_a *= 1.0001;
-    off_b *= 1.0001;
+  const double contact2 = (sa + sb) * (sa + sb);
+  for (int k = 0; k < 10 && ((m + off_a) - (m + off_b)).r2() < contact2; ++k) {
+    off_a = off_a.normalized(off_a.r() * 1.0001);
+    off_b = off_b.normalized(off_b.r() * 1.0001);
   }
   target_a = m + off_a;
   target_b = m + off_b;

@@ -21,6 +21,24 @@ TEST_F(CollisionTest, OverlappingPlayersSeparateSymmetrically) {
   EXPECT_TRUE(player(1).collided_player);
 }
 
+TEST_F(CollisionTest, PlayersOnTheSameSpotPartAtARandomAngleAndItsOpposite) {
+  // rcss: a at mid + polar(len, ang), b at mid + polar(len, normalize_angle(ang + pi)), the
+  // angle the physics stream's next drand(-pi, pi); not b = mid - (a - mid), which differs in
+  // the last bits.
+  sim().connect(Side::Left, 2);
+  const double len = (0.3 + 0.3) / 2.0 + kEps;
+  for (int k = 0; k < 40; ++k) {
+    const Vec2 mid{-30.0 + k, 0.5 * k};
+    place(0, mid, 0.0);
+    place(1, {-20.0, 7.0}, 0.0);
+    Rng stream = sim().rng();
+    place(1, mid, 0.0);  // onto player 0
+    const double ang = stream.drand(-kPi, kPi);
+    EXPECT_EQ(player(0).pos, mid + Vec2::polar(len, ang)) << k;
+    EXPECT_EQ(player(1).pos, mid + Vec2::polar(len, normalize_angle(ang + kPi))) << k;
+  }
+}
+
 TEST_F(CollisionTest, BallTouchSetsBothBitsAndBouncesBothObjects) {
   sim().trainer_move_ball({-29.7, 0.0}, {-0.2, 0.0});  // rolls into the player
   sim().step();
