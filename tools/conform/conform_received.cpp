@@ -23,7 +23,7 @@ Received read_received(const Trace& t) {
     json row;
     try {
       row = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw TraceError(t.path, line_no, std::string("invalid JSON: ") + e.what());
     }
     const auto type = row.find("type");

@@ -196,6 +196,16 @@ void read_header(const Line& at, const json& h, Trace& t) {
   if (const json* n = at.optional_field(h, "n_rounds")) t.n_rounds_declared = at.integer(*n, "n_rounds");
   if (const json* rec = at.optional_field(h, "recorded")) {
     if (const json* see = at.optional_field(*rec, "see")) t.see_recorded = see->is_boolean() && see->get<bool>();
+    if (const json* objects = at.optional_field(*rec, "cycle_row_objects")) {
+      if (!objects->is_array()) at.fail("recorded.cycle_row_objects", "expected an array of names");
+      t.rows_have_ball = t.rows_have_players = false;
+      for (const json& o : *objects) {
+        const std::string& name = at.string(o, "recorded.cycle_row_objects");
+        if (name == "ball") t.rows_have_ball = true;
+        else if (name == "players") t.rows_have_players = true;
+        else at.fail("recorded.cycle_row_objects", "unknown object \"" + name + "\" (expected ball, players)");
+      }
+    }
   }
 
   const json& players = at.field(h, "players", "");
@@ -362,7 +372,25 @@ void read_cycle(const Line& at, const json& row, Trace& t) {
   if (const json* seg = at.optional_field(row, "seg")) r.seg = at.string(*seg, "seg");
   // Round 0 is the before_kick_off cycle and has no state.
   const json* mode = at.optional_field(row, "playmode");
-  if (mode != nullptr) r.state = read_state(at, row, t, "");
+  if (mode != nullptr) {
+    // A damaged row must not pass by comparing less: what the header says is recorded is there.
+    if (t.rows_have_ball) at.field(row, "ball", "");
+    if (t.rows_have_players) {
+      const json& players = at.field(row, "players", "");
+      if (players.is_object()) {
+        for (const TracePlayer& p : t.players)
+          if (players.find(p.id) == players.end()) at.fail("players." + p.id, "missing");
+      }
+    }
+    r.state = read_state(at, row, t, "");
+  }
+  // Every row holds what its clients received; a row of a segment holds its commands and the
+  // server log's key of them (the last row, after the last segment, has neither).
+  if (at.field(row, "received", "").is_null()) at.fail("received", "missing (null)");
+  if (!r.seg.empty()) {
+    at.field(row, "commands", "");
+    at.field(row, "server_log_key", "");
+  }
   r.commands.resize(t.players.size());
   if (const json* commands = at.optional_field(row, "commands")) {
     if (!commands->is_object()) at.fail("commands", "expected an object");
@@ -539,7 +567,7 @@ Trace read_trace(const std::string& path) {
     json row;
     try {
       row = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e400
       throw TraceError(path, line_no, std::string("invalid JSON: ") + e.what());
     }
     const std::string& type = at.string(row, "type", "");

@@ -109,6 +109,8 @@ struct Trace {
   bool noise = false;              ///< header noise != "off"
   bool referee_enabled = false;
   bool see_recorded = false;       ///< header recorded.see: the rows hold see messages
+  bool rows_have_ball = true;      ///< header recorded.cycle_row_objects lists "ball" (or is absent)
+  bool rows_have_players = true;   ///< ... lists "players" (or is absent)
   std::uint64_t seed = 0;          ///< simulator_random_seed
   int n_rounds_declared = -1;      ///< header n_rounds (-1 when absent); must match the cycle rows
   std::vector<TracePlayer> players;

@@ -59,11 +59,19 @@ def tiny():
         {},
     ]
     segs = ["setup", "run", "run", "run", None]
+    # received: sense_body is not recorded; l1 hears the trainer's play_on (as the referee's) and
+    # its own say, each after the step that follows the command.
+    received = [{"l1": []}, {"l1": ["(hear 0 referee play_on)"]}, {"l1": []}, {"l1": []},
+                {"l1": ["(hear 4 self \"hi\")"]}]
     rows = [{"type": "cycle", "round": 0, "time": 0, "seg": "setup", "playmode": None, "ball": None,
-             "players": None, "commands": commands[0]}]
+             "players": None, "commands": commands[0], "server_log_key": [0, 0], "received": received[0]}]
     for r, pl in enumerate([p1, p2, p3, p4], start=1):
-        rows.append({"type": "cycle", "round": r, "time": r, "seg": segs[r], "playmode": "play_on",
-                     "score": [0, 0], "ball": balls[r - 1], "players": {"l1": pl}, "commands": commands[r]})
+        row = {"type": "cycle", "round": r, "time": r, "seg": segs[r], "playmode": "play_on",
+               "score": [0, 0], "ball": balls[r - 1], "players": {"l1": pl}, "commands": commands[r],
+               "received": received[r]}
+        if segs[r] is not None:
+            row["server_log_key"] = [r, 0]
+        rows.append(row)
     final = lambda r: {k: rows[r][k] for k in ("time", "playmode", "ball", "players")}
     segments = [
         {"type": "segment", "seg": "setup", "params": {}, "first_round": 0, "last_round": 0, "result_round": 1,
@@ -101,6 +109,17 @@ def main():
     bad = copy.deepcopy(good)
     bad.pop()  # no footer: truncated
     write("malformed_truncated.jsonl", bad)
+
+    # Damaged rows must be input errors, never PASS on fewer comparisons.
+    for key, line in (("players", 4), ("ball", 4), ("received", 4), ("server_log_key", 4), ("commands", 4)):
+        bad = copy.deepcopy(good)
+        del bad[line - 1][key]
+        write("damaged_no_" + key + ".jsonl", bad)
+    bad = copy.deepcopy(good)
+    bad[3]["ball"]["x"] = "1e400"
+    lines = [json.dumps(x) for x in bad]
+    lines[3] = lines[3].replace('"1e400"', "1e400")  # a number beyond double
+    write("damaged_huge_number.jsonl", lines)
 
     src = [json.loads(l) for l in open("tests/data/rcss/dash.jsonl")]
     header = src[0]
