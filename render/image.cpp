@@ -2,6 +2,8 @@
 // never leaves a half-written frame, and reading back for the tests and tools.
 #include "render/image.hpp"
 
+#include "sim/output_file.hpp"
+
 #include <png.h>
 
 #include <cerrno>
@@ -104,22 +106,14 @@ std::vector<std::uint8_t> encode_png(const Image& image, int compression) {
 }
 
 void write_png(const std::string& path, const Image& image, int compression) {
-  const std::vector<std::uint8_t> bytes = encode(image, compression, path);
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw RenderError(path + ": cannot write (" + std::strerror(errno) + ")");
-  const std::size_t written = std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const int write_errno = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (written != bytes.size() || !closed) {
-    std::remove(tmp.c_str());
-    throw RenderError(path + ": write failed (" + std::strerror(write_errno) + ")");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw RenderError(path + ": cannot rename the written file into place (" + ec.message() + ")");
+  try {
+    sim::check_replaceable(path);  // refuse a device or FIFO before the encoding work
+    const std::vector<std::uint8_t> bytes = encode(image, compression, path);
+    // No fsync: pictures are cheap to draw again, and a frame directory holds thousands.
+    sim::write_file_replacing(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                              /*do_fsync=*/false);
+  } catch (const sim::OutputFileError& e) {
+    throw RenderError(e.what());
   }
 }
 

@@ -10,6 +10,7 @@
 #include <system_error>
 #include <vector>
 
+#include "sim/output_file.hpp"
 #include "sim/param_table.hpp"
 
 namespace sim {
@@ -351,26 +352,10 @@ SavedMatch parse_match_state(const std::string& text, const std::string& name) {
 }
 
 void write_match_state(const std::string& path, const Match& match, std::uint64_t seed) {
-  namespace fs = std::filesystem;
-  const std::string text = format_match_state(match, seed);
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (fs::exists(st) && !fs::is_regular_file(st))
-    throw StateFileError(path + ": exists and is not a regular file; refusing to replace it");
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw StateFileError(path + ": cannot write the state file");
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw StateFileError(path + ": cannot write the state file: " + ec.message());
+  try {
+    write_file_replacing(path, format_match_state(match, seed));
+  } catch (const OutputFileError& e) {
+    throw StateFileError(std::string("cannot write the state file: ") + e.what());
   }
 }
 

@@ -1,5 +1,6 @@
 #include "sim/log/rcg_writer.hpp"
 
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cerrno>
@@ -10,6 +11,7 @@
 #include <system_error>
 
 #include "sim/field.hpp"
+#include "sim/output_file.hpp"
 #include "sim/params_list.hpp"
 
 namespace sim {
@@ -405,6 +407,7 @@ RcgWriter::RcgWriter(std::string path, int version, int gz_level)
   check_version(version);
   if (gz_level < 1 || gz_level > 9)
     throw std::invalid_argument("gzip level must be 1..9, got " + std::to_string(gz_level));
+  if (const std::string why = replace_refusal(path_); !why.empty()) throw RcgWriteError(path_, why);
   if (ends_with(path_, ".gz")) {
     const std::string mode = "wb" + std::to_string(gz_level);
     gzFile gz = gzopen(temp_path_.c_str(), mode.c_str());
@@ -430,17 +433,22 @@ void RcgWriter::require_open(const char* what) const {
   if (!is_open()) throw RcgWriteError(temp_path_, std::string(what) + " after close");
 }
 
+void RcgWriter::fail_removing(const std::string& what) {
+  close_file();
+  std::remove(temp_path_.c_str());  // a partial log (a full disk) is not left behind
+  throw RcgWriteError(temp_path_, what + " (the partial file was removed)");
+}
+
 void RcgWriter::emit() {
   if (buf_.empty()) return;
   if (file_) {
-    if (std::fwrite(buf_.data(), 1, buf_.size(), file_) != buf_.size())
-      throw RcgWriteError(temp_path_, "write failed: " + errno_text());
+    if (std::fwrite(buf_.data(), 1, buf_.size(), file_) != buf_.size()) fail_removing("write failed: " + errno_text());
   } else {
     const int n = gzwrite(static_cast<gzFile>(gz_), buf_.data(), static_cast<unsigned>(buf_.size()));
     if (n <= 0 || static_cast<std::size_t>(n) != buf_.size()) {
       int err = 0;
       const char* msg = gzerror(static_cast<gzFile>(gz_), &err);
-      throw RcgWriteError(temp_path_, std::string("write failed: ") + (msg ? msg : "zlib error"));
+      fail_removing(std::string("write failed: ") + (msg ? msg : "zlib error"));
     }
   }
   buf_.clear();
@@ -508,26 +516,32 @@ std::string RcgWriter::close(const RcgCloseInfo& info) {
   buf_ += '\n';
   emit();
 
-  // Flush and close, reporting every failure (a full disk shows up here, not in fwrite).
+  // Flush, fsync and close, reporting every failure (a full disk shows up here, not in
+  // fwrite); on any of them the partial file is removed.
   if (file_) {
     std::FILE* f = file_;
     file_ = nullptr;
     const bool flush_ok = std::fflush(f) == 0;
     const std::string flush_err = flush_ok ? "" : errno_text();
+    const bool sync_ok = flush_ok && ::fsync(::fileno(f)) == 0;
+    const std::string sync_err = flush_ok && !sync_ok ? errno_text() : "";
     const bool close_ok = std::fclose(f) == 0;
-    if (!flush_ok) throw RcgWriteError(temp_path_, "flush failed: " + flush_err);
-    if (!close_ok) throw RcgWriteError(temp_path_, "close failed: " + errno_text());
+    if (!flush_ok) fail_removing("flush failed: " + flush_err);
+    if (!sync_ok) fail_removing("fsync failed: " + sync_err);
+    if (!close_ok) fail_removing("close failed: " + errno_text());
   } else {
     gzFile gz = static_cast<gzFile>(gz_);
     gz_ = nullptr;
     const int rc = gzclose(gz);
-    if (rc != Z_OK) throw RcgWriteError(temp_path_, "close failed: zlib error " + std::to_string(rc));
+    if (rc != Z_OK) fail_removing("close failed: zlib error " + std::to_string(rc));
+    if (const std::string err = fsync_path(temp_path_); !err.empty()) fail_removing(err);
   }
 
   const std::string target = info.final_path.empty() ? path_ : info.final_path;
+  if (const std::string why = replace_refusal(target); !why.empty()) fail_removing(target + ": " + why);
   std::error_code ec;
   std::filesystem::rename(temp_path_, target, ec);
-  if (ec) throw RcgWriteError(temp_path_, "cannot rename to " + target + ": " + ec.message());
+  if (ec) fail_removing("cannot rename to " + target + ": " + ec.message());
   return target;
 }
 

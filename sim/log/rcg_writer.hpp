@@ -163,6 +163,7 @@ class RcgWriter {
   void emit();                         // writes buf_ to the file and clears it
   void require_open(const char* what) const;
   void close_file();                   // closes without throwing (destructor path)
+  [[noreturn]] void fail_removing(const std::string& what);  // closes, removes the temporary file, throws
 
   std::string path_;
   std::string temp_path_;
