@@ -43,9 +43,12 @@ bool starts_comment(std::string_view s) { return s.starts_with('#') || s.starts_
 
 std::string quoted_for_message(std::string_view text) {
   // Built by appending: GCC 12 warns falsely (-Wrestrict) on "'" + std::string.
+  // A value of a megabyte is shown by its start only.
+  constexpr std::size_t kShown = 60;
   std::string out;
-  out.reserve(text.size() + 2);
-  out.append(1, '\'').append(text).append(1, '\'');
+  out.reserve(std::min(text.size(), kShown) + 32);
+  out.append(1, '\'').append(text.substr(0, kShown)).append(1, '\'');
+  if (text.size() > kShown) out.append("... (").append(std::to_string(text.size())).append(" characters)");
   return out;
 }
 
@@ -158,8 +161,18 @@ struct KeyLookup {
   std::string error;                ///< non-empty when the key is not valid
 };
 
+// No parameter name is near this long: a longer key is neither searched for a near miss
+// (the edit distance costs its length times every name's) nor echoed whole.
+constexpr std::size_t kLongestKey = 100;
+
 KeyLookup lookup_key(std::string_view written, std::optional<ParamSection> implied_section) {
   KeyLookup out;
+  if (written.size() > kLongestKey) {
+    out.key = std::string(written.substr(0, 60)) + "...";
+    out.error = "unknown parameter (a name of " + std::to_string(written.size()) + " characters; none is longer than " +
+                std::to_string(kLongestKey) + ")";
+    return out;
+  }
   std::string_view section;
   std::string_view name;
   const auto sep = written.find("::");
@@ -281,6 +294,44 @@ void set_param(Params& params, std::string_view written_key, std::string_view va
   throw ConfigError("", 0, key, detail);
 }
 
+std::string fmt_halves(const ServerParams& sp) {
+  return "half_time " + std::to_string(sp.half_time) + " s, extra_half_time " + std::to_string(sp.extra_half_time) +
+         " s, nr_normal_halfs " + std::to_string(sp.nr_normal_halfs) + ", nr_extra_halfs " +
+         std::to_string(sp.nr_extra_halfs) + ", simulator_step " + std::to_string(sp.simulator_step) +
+         " ms, slow_down_factor " + std::to_string(sp.slow_down_factor);
+}
+
+// The halves in cycles, from values each in range: a half must last a cycle at least, and
+// the whole match (normal and extra halves) at most kMaxMatchCycles. The blame goes to the
+// key of these that was set last (half_time when none was set).
+void validate_match_length(const Params& params, const ParamOrigins* origins) {
+  const ServerParams& sp = params.server;
+  const double per_second = 1000.0 / (sp.simulator_step / static_cast<double>(sp.slow_down_factor));
+  const double half = std::floor(sp.half_time * per_second + 0.5);
+  const double extra = std::floor(sp.extra_half_time * per_second + 0.5);
+  const double total = half * sp.nr_normal_halfs + extra * sp.nr_extra_halfs;
+  const char* keys[] = {"server::half_time",    "server::simulator_step",  "server::slow_down_factor",
+                        "server::nr_normal_halfs", "server::extra_half_time", "server::nr_extra_halfs"};
+  std::string blamed = keys[0];
+  int latest = -1;
+  for (const char* k : keys) {
+    const ParamOrigin* o = origins ? origins->find(k) : nullptr;
+    if (o && o->order > latest) {
+      latest = o->order;
+      blamed = k;
+    }
+  }
+  const ParamInfo* info = find_param(blamed);
+  const std::string value = info ? "value " + format_param_value(params, *info) + ": " : std::string();
+  const std::string given = fmt_halves(sp);
+  if (half < 1.0)
+    fail_for(origins, blamed, value + given + " give halves of 0 cycles (a match without end); a half needs 1 cycle or more");
+  if (!(total <= kMaxMatchCycles))
+    fail_for(origins, blamed,
+             value + given + " give a match of " + std::to_string(static_cast<long long>(total)) +
+                 " cycles; at most " + std::to_string(static_cast<long long>(kMaxMatchCycles)) + " are played");
+}
+
 }  // namespace
 
 ConfigError::ConfigError(std::string file, int line, std::string key, std::string detail)
@@ -388,6 +439,7 @@ void validate(const Params& params, const ParamOrigins* origins) {
              "value " + format_param_value(params, *low) + " is greater than " + high->key() + " (" +
                  format_param_value(params, *high) + ")");
   }
+  validate_match_length(params, origins);
 }
 
 }  // namespace sim

@@ -105,24 +105,24 @@ constexpr ParamRangeRule kRangeRules[] = {
     {S, "illegal_defense_duration", R::NonNegative},
     {S, "illegal_defense_dist_x", R::NonNegative},
     {S, "illegal_defense_width", R::NonNegative},
-    {S, "pen_nr_kicks", R::NonNegative},
-    {S, "pen_max_extra_kicks", R::NonNegative},
-    {S, "pen_before_setup_wait", R::NonNegative},
-    {S, "pen_setup_wait", R::NonNegative},
-    {S, "pen_ready_wait", R::NonNegative},
-    {S, "pen_taken_wait", R::NonNegative},
+    {S, "pen_nr_kicks", R::KickCount},
+    {S, "pen_max_extra_kicks", R::KickCount},
+    {S, "pen_before_setup_wait", R::WaitCycles},
+    {S, "pen_setup_wait", R::WaitCycles},
+    {S, "pen_ready_wait", R::WaitCycles},
+    {S, "pen_taken_wait", R::WaitCycles},
     // time
-    {S, "half_time", R::NonNegative},
-    {S, "extra_half_time", R::NonNegative},
-    {S, "nr_normal_halfs", R::NonNegative},
-    {S, "nr_extra_halfs", R::NonNegative},
-    {S, "simulator_step", R::Positive},
+    {S, "half_time", R::HalfSeconds},
+    {S, "extra_half_time", R::ExtraSeconds},
+    {S, "nr_normal_halfs", R::HalfCount},
+    {S, "nr_extra_halfs", R::HalfCount},
+    {S, "simulator_step", R::StepMs},
     {S, "sense_body_step", R::Positive},
     {S, "send_step", R::Positive},
     {S, "send_vi_step", R::Positive},
     {S, "recv_step", R::Positive},
-    {S, "slow_down_factor", R::AtLeastOne},
-    {S, "kick_off_wait", R::NonNegative},
+    {S, "slow_down_factor", R::SlowDown},
+    {S, "kick_off_wait", R::WaitCycles},
     {S, "connect_wait", R::NonNegative},
     {S, "game_over_wait", R::NonNegative},
     {S, "synch_offset", R::NonNegative},
@@ -156,6 +156,13 @@ bool in_range(ParamRange range, double v) {
     case R::Unit: return v >= 0.0 && v <= 1.0;
     case R::AtLeastOne: return v >= 1.0;
     case R::TypeCount: return v >= 1.0 && v <= 1000.0;
+    case R::HalfSeconds: return v >= 1.0 && v <= 86400.0;
+    case R::ExtraSeconds: return v >= 0.0 && v <= 86400.0;
+    case R::HalfCount: return v >= 0.0 && v <= 100.0;
+    case R::StepMs: return v >= 1.0 && v <= 32767.0;
+    case R::SlowDown: return v >= 1.0 && v <= 100.0;
+    case R::WaitCycles: return v >= 0.0 && v <= 10000.0;
+    case R::KickCount: return v >= 0.0 && v <= 100.0;
   }
   return false;
 }
@@ -173,6 +180,13 @@ std::string_view range_description(ParamRange range) {
     case R::Unit: return "must be in [0, 1]";
     case R::AtLeastOne: return "must be >= 1";
     case R::TypeCount: return "must be in [1, 1000]";
+    case R::HalfSeconds: return "must be in [1, 86400] (seconds of a half; 0 would be a match without end)";
+    case R::ExtraSeconds: return "must be in [0, 86400] (seconds of an extra half)";
+    case R::HalfCount: return "must be in [0, 100]";
+    case R::StepMs: return "must be in [1, 32767] (milliseconds)";
+    case R::SlowDown: return "must be in [1, 100]";
+    case R::WaitCycles: return "must be in [0, 10000] (cycles)";
+    case R::KickCount: return "must be in [0, 100]";
   }
   return "is out of range";
 }

@@ -17,7 +17,18 @@ enum class ParamRange {
   Unit,         ///< in [0, 1]
   AtLeastOne,   ///< >= 1
   TypeCount,    ///< in [1, 1000]: the size of the player-type table
+  HalfSeconds,  ///< in [1, 86400]: a half of a day at most (0 would never end: rcss's "no time limit")
+  ExtraSeconds, ///< in [0, 86400]: an extra half
+  HalfCount,    ///< in [0, 100]: halves of a match
+  StepMs,       ///< in [1, 32767]: rcss sends simulator_step to monitors as a 16-bit integer
+  SlowDown,     ///< in [1, 100]
+  WaitCycles,   ///< in [0, 10000]: the referee's waits (kick-off, penalty phases)
+  KickCount,    ///< in [0, 100]: penalty kicks
 };
+
+/// The longest match pitch plays, normal and extra halves together, in cycles (a default
+/// match is 6000): longer ones are refused by validate() before the first step.
+inline constexpr double kMaxMatchCycles = 1000000.0;
 
 struct ParamRangeRule {
   ParamSection section;

@@ -214,7 +214,7 @@ TEST(Validate, ProgrammaticValuesNameOnlyTheKey) {
   } catch (const sim::ConfigError& e) {
     EXPECT_EQ(e.line(), 0);
     EXPECT_EQ(e.key(), "server::simulator_step");
-    EXPECT_EQ(std::string(e.what()), "server::simulator_step: value 0 is out of range: must be > 0");
+    EXPECT_EQ(std::string(e.what()), "server::simulator_step: value 0 is out of range: must be in [1, 32767] (milliseconds)");
   }
   p = sim::Params{};
   p.server.effort_min = 0.9;

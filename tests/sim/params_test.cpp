@@ -149,8 +149,16 @@ TEST(ParamRanges, Boundaries) {
   EXPECT_EQ(sim::range_violation(decay, 1.0000001), "must be in [0, 1]");
   EXPECT_EQ(sim::range_violation(decay, -1e-300), "must be in [0, 1]");
   const sim::ParamInfo& step = *sim::find_param("server::simulator_step");
-  EXPECT_EQ(sim::range_violation(step, 0.0), "must be > 0");
+  EXPECT_EQ(sim::range_violation(step, 0.0), "must be in [1, 32767] (milliseconds)");
   EXPECT_EQ(sim::range_violation(step, 1.0), "");
+  EXPECT_NE(sim::range_violation(step, 32768.0), "");
+  // Time values a match can play: a half of 0 s never ends (rcss: no time limit).
+  const sim::ParamInfo& half = *sim::find_param("server::half_time");
+  EXPECT_NE(sim::range_violation(half, 0.0), "");
+  EXPECT_EQ(sim::range_violation(half, 1.0), "");
+  EXPECT_NE(sim::range_violation(half, 86401.0), "");
+  EXPECT_NE(sim::range_violation(*sim::find_param("server::nr_normal_halfs"), 101.0), "");
+  EXPECT_NE(sim::range_violation(*sim::find_param("server::kick_off_wait"), 10001.0), "");
   const sim::ParamInfo& types = *sim::find_param("player::player_types");
   EXPECT_EQ(sim::range_violation(types, 0.0), "must be in [1, 1000]");
   EXPECT_EQ(sim::range_violation(types, 1001.0), "must be in [1, 1000]");

@@ -252,8 +252,13 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer, c
                 result);
   const sim::World& world = match->world();
   // A referee that never reaches time_over is a bug; stop instead of spinning forever.
+  // The referee's waits count too: a kick-off wait before each half, the penalty phases per kick.
+  const long waits = static_cast<long>(sp.nr_normal_halfs + sp.nr_extra_halfs + 1) * sp.kick_off_wait +
+                     2L * (sp.pen_nr_kicks + sp.pen_max_extra_kicks + 1) *
+                         (static_cast<long>(sp.pen_before_setup_wait) + sp.pen_setup_wait + sp.pen_ready_wait +
+                          sp.pen_taken_wait);
   const long max_steps = 10L * (static_cast<long>(sp.half_time_cycles()) * sp.nr_normal_halfs +
-                                static_cast<long>(sp.extra_half_time_cycles()) * sp.nr_extra_halfs) +
+                                static_cast<long>(sp.extra_half_time_cycles()) * sp.nr_extra_halfs + waits) +
                          100000L;
   const long first_step = match->steps();
   while (world.mode != sim::PlayMode::TimeOver) {
