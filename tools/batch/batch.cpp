@@ -11,10 +11,12 @@
 #include <fstream>
 #include <mutex>
 #include <thread>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
 #include "agents/registry.hpp"
+#include "sim/output_file.hpp"
 #include "tools/match/match_stats.hpp"
 
 namespace pitch {
@@ -141,6 +143,11 @@ std::uint64_t match_seed(std::uint64_t run_seed, int index) {
   return z ^ (z >> 31);
 }
 
+int shard_size(int matches, const Shard& shard) {
+  if (matches < shard.number) return 0;
+  return static_cast<int>((static_cast<long long>(matches) - shard.number) / shard.count + 1);
+}
+
 std::vector<int> shard_indices(int matches, const Shard& shard) {
   std::vector<int> out;
   for (int i = shard.number - 1; i < matches; i += shard.count) out.push_back(i);
@@ -191,31 +198,42 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchProgress& progress,
   OutFile out(config.out);
   if (need_header) out.write(header_line(config.run), config.fsync);
 
-  std::vector<bool> finished(static_cast<std::size_t>(config.run.matches), false);
-  for (const MatchRow& r : outcome.rows) finished[static_cast<std::size_t>(r.index)] = true;
-  std::vector<int> todo;
-  const std::vector<int> all = shard_indices(config.run.matches, config.run.shard);
-  for (int i : all)
-    if (!finished[static_cast<std::size_t>(i)]) todo.push_back(i);
-  outcome.planned = static_cast<int>(todo.size());
+  // Nothing is sized by --matches: the indices to play are counted off one by one, and only
+  // the resumed ones are remembered, so a run of 2^31 - 1 matches starts at once.
+  std::unordered_set<int> finished;
+  for (const MatchRow& r : outcome.rows) finished.insert(r.index);
+  const int total = shard_size(config.run.matches, config.run.shard);
+  int resumed_in_shard = 0;
+  for (int i : finished)
+    if (i < config.run.matches && config.run.shard.contains(i)) ++resumed_in_shard;
+  outcome.planned = total - resumed_in_shard;
   if (on_resume) on_resume(outcome);
 
   // --- the workers ----------------------------------------------------------------------
   int jobs = config.jobs > 0 ? config.jobs : static_cast<int>(std::thread::hardware_concurrency());
   if (jobs < 1) jobs = 1;
-  jobs = std::min<int>(jobs, std::max<int>(1, static_cast<int>(todo.size())));
-  std::atomic<std::size_t> next{0};
+  jobs = std::min<int>(jobs, std::max<int>(1, outcome.planned));
+  std::mutex lock;  // the file, the rows, the progress callback, the first error, the next index
+  long long next = 0;  // the k-th index of the shard (number - 1 + k * count) is handed out next
   std::atomic<bool> failed{false};
-  std::mutex lock;  // the file, the rows, the progress callback, the first error
   std::exception_ptr error;
-  const int total = static_cast<int>(all.size());
   auto stopping = [&] { return failed.load() || (stop != nullptr && stop->load()); };
+  // The next index of the shard not finished before, or -1 when none is left.
+  auto take = [&]() -> int {
+    const std::lock_guard<std::mutex> guard(lock);
+    while (next < total) {
+      const long long index = config.run.shard.number - 1 + next * config.run.shard.count;
+      ++next;
+      if (finished.count(static_cast<int>(index)) == 0) return static_cast<int>(index);
+    }
+    return -1;
+  };
   auto worker = [&] {
     while (!stopping()) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= todo.size()) return;
+      const int index = take();
+      if (index < 0) return;
       try {
-        MatchRow row = play_one(config, params.server, todo[k]);
+        MatchRow row = play_one(config, params.server, index);
         const std::lock_guard<std::mutex> guard(lock);
         out.write(row_line(row), config.fsync);
         outcome.rows.push_back(std::move(row));
@@ -240,18 +258,9 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchProgress& progress,
 }
 
 void write_csv(const std::string& path, const std::vector<MatchRow>& rows) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
-    out << csv_header() << "\n";
-    for (const MatchRow& r : rows) out << csv_row(r) << "\n";
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot rename " + tmp + ": " + ec.message());
+  std::string text = csv_header() + "\n";
+  for (const MatchRow& r : rows) text += csv_row(r) + "\n";
+  sim::write_file_replacing(path, text);
 }
 
 }  // namespace pitch

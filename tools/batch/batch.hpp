@@ -65,6 +65,9 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchProgress& progress 
 /// The indices of `shard` among 0..matches-1, ascending.
 std::vector<int> shard_indices(int matches, const Shard& shard);
 
+/// How many of 0..matches-1 are in `shard` (the size of shard_indices, without building it).
+int shard_size(int matches, const Shard& shard);
+
 /// Writes rows as CSV (header + one line per row, in the given order). Throws std::runtime_error.
 void write_csv(const std::string& path, const std::vector<MatchRow>& rows);
 

@@ -1,6 +1,7 @@
 #include "tools/batch/batch_row.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,8 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "tools/batch/batch.hpp"
 
 namespace pitch {
 namespace {
@@ -101,7 +104,7 @@ RunInfo parse_header(const json& j, const Where& w) {
   run.team_a = get_string(j, "team_a", w);
   run.team_b = get_string(j, "team_b", w);
   run.seed = get_u64(j, "seed", w);
-  run.matches = static_cast<int>(get_integer(j, "matches", w, 1, 1000000000));
+  run.matches = static_cast<int>(get_integer(j, "matches", w, 1, kMaxMatches));
   const json& ov = need(j, "overrides", w);
   if (!ov.is_array()) w.fail("overrides", "expected an array of strings, found " + ov.dump());
   for (const json& o : ov) {
@@ -122,6 +125,12 @@ MatchRow parse_row(const json& j, const Where& w, const RunInfo& run) {
   MatchRow r;
   r.index = static_cast<int>(get_integer(j, "index", w, 0, run.matches - 1));
   r.seed = get_u64(j, "seed", w);
+  // The seed follows from the run seed and the index: a row of another run (or a header
+  // over another run's rows) would count in the wrong statistics.
+  if (const std::uint64_t expect = match_seed(run.seed, r.index); r.seed != expect)
+    w.fail("seed", fmt::format("{} is not the seed of match {} of the header's run (seed {}: expected {}); "
+                               "the row belongs to another run",
+                               r.seed, r.index, run.seed, expect));
   r.teams = {get_string(j, "left", w), get_string(j, "right", w)};
   const std::string a_side = get_string(j, "a_side", w);
   if (a_side != "left" && a_side != "right") w.fail("a_side", "expected \"left\" or \"right\", found \"" + a_side + "\"");
@@ -301,7 +310,7 @@ ResultsFile read_results(const std::string& path, bool allow_truncated_tail) {
     json j;
     try {
       j = json::parse(line);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e400
       w.fail_line(std::string("bad JSON: ") + e.what());
     }
     if (!have_header) {

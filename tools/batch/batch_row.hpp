@@ -36,6 +36,9 @@ class ResultFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The most matches of one run (`pitch batch --matches`, and the header a results file may hold).
+inline constexpr int kMaxMatches = 2147483647;
+
 /// Which part of the indices a run plays: the indices i with i % count == number - 1.
 struct Shard {
   int number = 1;  ///< K of K/N, 1-based

@@ -19,6 +19,7 @@
 #include "tools/batch/batch_progress.hpp"
 #include "tools/batch/batch_stats.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/seed_option.hpp"
 #include "tools/match/overrides.hpp"
 
 namespace pitch {
@@ -110,7 +111,7 @@ void run_batch_command(CLI::App* cmd, BatchArgs& args) {
       if (o.resumed > 0)
         std::cerr << fmt::format("pitch batch: {}: resuming: {} matches finished, {} to play\n", config.out,
                                  o.resumed, o.planned);
-      const int total = static_cast<int>(shard_indices(config.run.matches, config.run.shard).size());
+      const int total = shard_size(config.run.matches, config.run.shard);
       display = std::make_unique<BatchProgressDisplay>(stderr, terminal, total);
       for (const MatchRow& r : o.rows) display->count_resumed(r);
     };
@@ -191,7 +192,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--right,-b", c.run.team_b, "team B (left in odd-numbered matches)")->capture_default_str();
   cmd->add_option("--matches,-n", c.run.matches, "number of matches in the run")->capture_default_str();
   cmd->add_option("--jobs,-j", c.jobs, "worker threads (0: all cores)")->capture_default_str();
-  cmd->add_option("--seed", c.run.seed, "run seed")->capture_default_str();
+  cmd->add_option("--seed", c.run.seed, "run seed")->check(seed_text())->capture_default_str();
   cmd->add_option("--out,-o", c.out, "results file (JSON Lines)")->capture_default_str();
   cmd->add_option("--logs", c.logs_dir, "keep each match's rcg log as DIR/match-00042.rcg");
   cmd->add_flag("--resume", c.resume, "continue the run in --out: skip its finished matches");

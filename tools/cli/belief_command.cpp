@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tools/cli/commands.hpp"
+#include "tools/cli/seed_option.hpp"
 #include "tools/match/belief_error.hpp"
 #include "tools/match/overrides.hpp"
 
@@ -19,7 +20,7 @@ void add_belief_command(CLI::App& app) {
                 "cycle and those not seen for 5 cycles or more. Parameters are overridden as for `pitch match`.");
   cmd->add_option("--left", config->left_team, "left team")->capture_default_str();
   cmd->add_option("--right", config->right_team, "right team")->capture_default_str();
-  cmd->add_option("--seed", config->seed, "match seed")->capture_default_str();
+  cmd->add_option("--seed", config->seed, "match seed")->check(seed_text())->capture_default_str();
   auto say = std::make_shared<bool>(false);
   cmd->add_flag("--say", *say,
                 "every agent with a belief also says agents::world_model::say_this_cycle's message (as a team would)");

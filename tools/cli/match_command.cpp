@@ -2,12 +2,14 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "tools/cli/commands.hpp"
+#include "tools/cli/seed_option.hpp"
 #include "tools/match/match.hpp"
 #include "tools/render_jobs/match_frames.hpp"
 #include "tools/match/overrides.hpp"
@@ -18,20 +20,21 @@ namespace {
 // `--frames DIR --every N --snapshot T1,T2 --frame-size WxH` as frame-writer options.
 struct FrameArgs {
   std::string dir;
-  int every = 0;
+  std::optional<int> every;  ///< absent: not given
   std::string snapshots;
   std::string size = "1280x832";
 
-  bool wanted() const { return !dir.empty() || every != 0 || !snapshots.empty(); }
+  bool wanted() const { return !dir.empty() || every.has_value() || !snapshots.empty(); }
   // Throws RenderInputError.
   LiveFrameOptions options() const {
     if (dir.empty()) throw RenderInputError("--every and --snapshot need --frames DIR (where the frames go)");
-    if (every < 0) throw RenderInputError("--every " + std::to_string(every) + ": expected a number of cycles >= 1");
+    if (every && *every < 1)
+      throw RenderInputError("--every " + std::to_string(*every) + ": expected a number of cycles >= 1");
     LiveFrameOptions o;
     o.dir = dir;
     if (!snapshots.empty()) o.snapshots = parse_cycle_list(snapshots, "--snapshot");
     // --frames alone: a frame every cycle.
-    o.every = every > 0 ? every : (o.snapshots.empty() ? 1 : 0);
+    o.every = every ? *every : (o.snapshots.empty() ? 1 : 0);
     o.size = parse_size(size, "--frame-size");
     return o;
   }
@@ -48,6 +51,7 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--left", config->left_team, "left team")->capture_default_str();
   cmd->add_option("--right", config->right_team, "right team")->capture_default_str();
   cmd->add_option("--seed", config->seed, "match seed (physics noise, player types, referee draws)")
+      ->check(seed_text())
       ->capture_default_str();
   cmd->add_option("--log", config->log_path,
                   "write the game log to this file (default: rcssserver's dated name in server::game_log_dir)");

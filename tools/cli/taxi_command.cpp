@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tools/cli/commands.hpp"
+#include "tools/cli/seed_option.hpp"
 #include "tools/taxi/taxi_table.hpp"
 
 namespace pitch {
@@ -27,7 +28,8 @@ void add_taxi_command(CLI::App& app) {
   cmd->add_option("--planner", args->planner, "maxq-op | best-first | uct | lrtdp | optimal | all")
       ->check(CLI::IsMember({"maxq-op", "best-first", "uct", "lrtdp", "optimal", "all"}));
   cmd->add_option("--episodes", args->episodes, "episodes per planner (default 1000)")->check(CLI::Range(1, 100000000));
-  cmd->add_option("--seed", args->seed, "seed of the start-state, environment and planner streams (default 1)");
+  cmd->add_option("--seed", args->seed, "seed of the start-state, environment and planner streams (default 1)")
+      ->check(seed_text());
   cmd->add_option("--walls", args->walls, "standard (Dietterich's map, cap 128) | reference2015 (v2015 one-way wall, cap 1024)")
       ->check(CLI::IsMember({"standard", "reference2015"}));
   cmd->add_option("--cache", args->cache, "persistent: one agent for all episodes (the paper) | per-episode: clear() before each")

@@ -7,13 +7,17 @@
 namespace pitch {
 namespace {
 
-// A non-negative decimal integer filling the whole text, or -1.
+// A non-negative decimal integer filling the whole text, or -1 (-2: digits only, but above
+// 2147483647, the largest cycle or pixel count an int holds).
 long long whole_number(const std::string& s) {
-  if (s.empty() || s.size() > 9) return -1;
+  if (s.empty()) return -1;
+  if (s.find_first_not_of("0123456789") != std::string::npos) return -1;
+  const std::size_t first = std::min(s.find_first_not_of('0'), s.size());
+  if (s.size() - first > 10) return -2;
   long long v = 0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
   if (res.ec != std::errc() || res.ptr != s.data() + s.size() || v < 0) return -1;
-  return v;
+  return v > 2147483647LL ? -2 : v;
 }
 
 std::vector<std::string> split(const std::string& text, char sep) {
@@ -38,6 +42,8 @@ CycleRange parse_cycles(const std::string& text) {
   long long v[3] = {0, 0, 1};
   for (std::size_t i = 0; i < parts.size(); ++i) {
     v[i] = whole_number(parts[i]);
+    if (v[i] == -2)
+      throw RenderInputError(what + "the " + names[i] + " '" + parts[i] + "' is above 2147483647");
     if (v[i] < 0)
       throw RenderInputError(what + "the " + names[i] + " '" + parts[i] +
                              "' is not a non-negative whole number (expected A:B[:STEP], e.g. 100:400:10)");
@@ -71,6 +77,7 @@ std::vector<int> parse_cycle_list(const std::string& text, const std::string& op
   std::vector<int> out;
   for (const std::string& part : split(text, ',')) {
     const long long v = whole_number(part);
+    if (v == -2) throw RenderInputError(option + " '" + text + "': '" + part + "' is above 2147483647");
     if (v < 0)
       throw RenderInputError(option + " '" + text + "': '" + part +
                              "' is not a cycle (expected non-negative whole numbers separated by commas, e.g. 1500,3000)");
