@@ -21,17 +21,17 @@ fs::path pitch_binary() {
   return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "tools" / "pitch";
 }
 
-struct Run {
+struct ConformRun {
   int rc = -1;
   std::string out, err;
 };
 
-Run conform(const std::string& file) {
+ConformRun conform(const std::string& file) {
   const fs::path dir = fs::path(::testing::TempDir());
   const fs::path out = dir / "conform_damaged_out.txt", err = dir / "conform_damaged_err.txt";
   const std::string cmd = pitch_binary().string() + " conform " + file + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
-  Run r;
+  ConformRun r;
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   auto read = [](const fs::path& p) {
     std::ifstream in(p);
@@ -45,14 +45,14 @@ Run conform(const std::string& file) {
 }
 
 TEST(ConformDamaged, TheUndamagedTracePasses) {
-  const Run r = conform(kData + "tiny_roll.jsonl");
+  const ConformRun r = conform(kData + "tiny_roll.jsonl");
   EXPECT_EQ(r.rc, 0) << r.out << r.err;
 }
 
 TEST(ConformDamaged, AMissingKeyIsAnInputErrorNamingFileLineAndKey) {
   for (const char* key : {"players", "ball", "received", "server_log_key", "commands"}) {
     const std::string file = kData + "damaged_no_" + key + ".jsonl";
-    const Run r = conform(file);
+    const ConformRun r = conform(file);
     EXPECT_EQ(r.rc, 2) << key << ": " << r.out << r.err;
     EXPECT_NE(r.err.find(file + ":4: " + key + ": missing"), std::string::npos) << key << ": " << r.err;
     EXPECT_EQ(r.out.find("PASS"), std::string::npos) << key << ": " << r.out;
@@ -62,7 +62,7 @@ TEST(ConformDamaged, AMissingKeyIsAnInputErrorNamingFileLineAndKey) {
 
 TEST(ConformDamaged, ANumberBeyondDoubleNamesFileAndLine) {
   const std::string file = kData + "damaged_huge_number.jsonl";
-  const Run r = conform(file);
+  const ConformRun r = conform(file);
   EXPECT_EQ(r.rc, 2) << r.out << r.err;
   EXPECT_NE(r.err.find(file + ":4: "), std::string::npos) << r.err;
 }

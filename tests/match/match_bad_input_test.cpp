@@ -122,7 +122,7 @@ TEST_F(MatchBadInput, ALogThatCannotBeWrittenIsRemoved) {
 
 TEST_F(MatchBadInput, CyclesUpToTheLargestIntAreRead) {
   const std::string log = std::string(PITCH_TEST_DATA) + "/rcg/helios-vs-helios-600cycles.rcg.gz";
-  EXPECT_EQ(run_pitch("render " + log + " --cycles 0:2147483647:2147483647 --size 320x208 --out " + p("f"), p("o"),
+  EXPECT_EQ(run_pitch("render " + log + " --cycles 1:2147483647:2147483647 --size 320x208 --out " + p("f"), p("o"),
                       p("e")),
             0)
       << text_of(p("e"));
