@@ -43,10 +43,12 @@ TEST(ConformPercepts, ReadsTheReceivedMessages) {
   ASSERT_EQ(r.rows[1].by_player[0].size(), 2u);
   EXPECT_EQ(r.rows[1].by_player[0][0], "(hear 0 referee play_on)");
   EXPECT_EQ(r.rows[4].by_player[0][0].rfind("(sense_body 4 (view_mode high normal) (stamina 7835 1 130465)", 0), 0u);
-  // The hand-made trace has no received messages at all.
-  const Received none = read_received(read_trace(kData + "tiny_roll.jsonl"));
-  EXPECT_FALSE(none.sense_body_recorded);
-  for (const ReceivedRow& row : none.rows) EXPECT_FALSE(row.recorded);
+  // The hand-made trace records its hear messages only (every row must hold `received`).
+  const Received tiny = read_received(read_trace(kData + "tiny_roll.jsonl"));
+  EXPECT_FALSE(tiny.sense_body_recorded);
+  for (const ReceivedRow& row : tiny.rows) EXPECT_TRUE(row.recorded);
+  ASSERT_EQ(tiny.rows[4].by_player[0].size(), 1u);
+  EXPECT_EQ(tiny.rows[4].by_player[0][0], "(hear 4 self \"hi\")");
 }
 
 TEST(ConformPercepts, RealSegmentMatchesInFull) {
