@@ -538,10 +538,12 @@ std::string RcgWriter::close(const RcgCloseInfo& info) {
   }
 
   const std::string target = info.final_path.empty() ? path_ : info.final_path;
-  if (const std::string why = replace_refusal(target); !why.empty()) fail_removing(target + ": " + why);
+  // The log is whole now: when it cannot take its name it is kept under the temporary one.
+  if (const std::string why = replace_refusal(target); !why.empty())
+    throw RcgWriteError(temp_path_, target + ": " + why + " (the log is kept under this name)");
   std::error_code ec;
   std::filesystem::rename(temp_path_, target, ec);
-  if (ec) fail_removing("cannot rename to " + target + ": " + ec.message());
+  if (ec) throw RcgWriteError(temp_path_, "cannot rename to " + target + ": " + ec.message() + " (the log is kept under this name)");
   return target;
 }
 

@@ -123,7 +123,7 @@ TEST_F(ConfigErrors, OutOfRangeInAFile) {
 
 TEST_F(ConfigErrors, ZeroStep) {
   EXPECT_EQ(server_conf_error("server::simulator_step = 0\n"),
-            server_conf() + ":1: server::simulator_step: value '0' is out of range: must be > 0");
+            server_conf() + ":1: server::simulator_step: value '0' is out of range: must be in [1, 32767] (milliseconds)");
 }
 
 TEST_F(ConfigErrors, MissingSeparator) {

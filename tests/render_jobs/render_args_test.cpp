@@ -57,7 +57,7 @@ TEST(RenderArgs, BadCyclesSayWhatIsWrong) {
             "100:400:10)");
   EXPECT_NE(error_of(cycles, "1:").find("the last cycle '' is not"), std::string::npos);
   EXPECT_NE(error_of(cycles, "1:9:x").find("the step 'x' is not"), std::string::npos);
-  EXPECT_NE(error_of(cycles, "1:99999999999").find("the last cycle '99999999999' is not"), std::string::npos);
+  EXPECT_NE(error_of(cycles, "1:99999999999").find("the last cycle '99999999999' is above 2147483647"), std::string::npos);
 }
 
 TEST(RenderArgs, SizeParse) {
