@@ -249,7 +249,10 @@ void read_header(const Line& at, const json& h, Trace& t) {
   t.type0 = sim::default_player_type(t.params);
   if (const json* type = at.optional_field(h, "player_type_0")) {
     if (!type->is_object()) at.fail("player_type_0", "expected an object");
-    for (const auto& [name, value] : type->items()) {
+    for (const auto& item : type->items()) {
+      // Named, not bound: clang 14 does not let a lambda capture a structured binding.
+      const std::string& name = item.key();
+      const json& value = item.value();
       const std::string key = "player_type_0." + name;
       if (name == "id") {
         if (at.integer(value, key) != 0) at.fail(key, "expected 0");
@@ -282,7 +285,9 @@ void read_header(const Line& at, const json& h, Trace& t) {
   }
   if (const json* bits = at.optional_field(h, "state_bits")) {
     if (!bits->is_object()) at.fail("state_bits", "expected an object");
-    for (const auto& [name, value] : bits->items()) {
+    for (const auto& item : bits->items()) {
+      const std::string& name = item.key();
+      const json& value = item.value();
       const auto* b = std::find_if(std::begin(kStateBits), std::end(kStateBits),
                                    [&](const NamedBit& nb) { return nb.name == name; });
       const std::string key = "state_bits." + name;
