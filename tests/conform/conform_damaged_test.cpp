@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -27,8 +28,12 @@ struct ConformRun {
 };
 
 ConformRun conform(const std::string& file) {
+  // Files of their own: ctest runs the tests of this file at the same time, in processes of
+  // their own.
   const fs::path dir = fs::path(::testing::TempDir());
-  const fs::path out = dir / "conform_damaged_out.txt", err = dir / "conform_damaged_err.txt";
+  const std::string tag = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+                          std::to_string(::getpid()) + "_" + fs::path(file).stem().string();
+  const fs::path out = dir / ("conform_damaged_out_" + tag + ".txt"), err = dir / ("conform_damaged_err_" + tag + ".txt");
   const std::string cmd = pitch_binary().string() + " conform " + file + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   ConformRun r;
