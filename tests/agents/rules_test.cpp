@@ -40,6 +40,19 @@ class RulesTest : public StadiumFixture<agents::rules::RulesAgent, &rules_start>
     place(shooter, Vec2{-40.0, 8.0} * sign, side == Side::Left ? 180.0 : 0.0);
     ball(Vec2{-47.2, 0.3} * sign, Vec2{-0.5, 0.0} * sign);
   }
+  // Left's kick-in on (0.8, -34) with everyone else parked, played until left's `unum`
+  // (standing at the ball) has taken it and play is on.
+  void kick_in_taken_by(int unum) {
+    make(PlayMode::PlayOn);
+    park_others(Side::Left, unum);
+    park_others(Side::Right, 0);
+    place(slot(Side::Left, unum), {0.3, -33.6}, 0.0);
+    ball({0.8, -34.0});
+    sim->trainer_change_mode(PlayMode::KickIn_Left);
+    changed();
+    ASSERT_LT(play_while(PlayMode::KickIn_Left, 200), 200);
+    ASSERT_EQ(w().mode, PlayMode::PlayOn);
+  }
   // Plays cycles until the mode is no longer `mode` (at most `limit`); returns the count.
   int play_while(PlayMode mode, int limit) {
     int cycles = 0;
@@ -78,17 +91,9 @@ TEST_F(RulesTest, EverySetPlayIsTakenBeforeTheDropBallTimerWithoutAFault) {
 }
 
 TEST_F(RulesTest, ASetPlayTakerStaysOffTheBallATeammateOnlyStandsBy) {
-  make(PlayMode::PlayOn);
-  park_others(Side::Left, 9);
-  park_others(Side::Right, 0);
   const int taker = slot(Side::Left, 9);
   const int mate = slot(Side::Left, 6);
-  place(taker, {0.3, -33.6}, 0.0);
-  ball({0.8, -34.0});
-  sim->trainer_change_mode(PlayMode::KickIn_Left);
-  changed();
-  ASSERT_LT(play_while(PlayMode::KickIn_Left, 200), 200);
-  ASSERT_EQ(w().mode, PlayMode::PlayOn);
+  ASSERT_NO_FATAL_FAILURE(kick_in_taken_by(9));
   // The kicked ball at the taker's feet, a teammate beside it that has not touched it: the
   // taker's second touch would be a free-kick fault.
   const Vec2 at = pl(taker).pos + Vec2{0.6, 0.0};
@@ -106,17 +111,9 @@ TEST_F(RulesTest, ASetPlayTakersOwnKickIsNoTouchOfTheTeammateBesideTheBall) {
   // not expect it (as after the kick's noise), a teammate beside it. The ball changed course,
   // but by the taker's own kick: the teammate did not touch it and the taker stays off it.
   params = quiet_params(false);
-  make(PlayMode::PlayOn);
-  park_others(Side::Left, 9);
-  park_others(Side::Right, 0);
   const int taker = slot(Side::Left, 9);
   const int mate = slot(Side::Left, 6);
-  place(taker, {0.3, -33.6}, 0.0);
-  ball({0.8, -34.0});
-  sim->trainer_change_mode(PlayMode::KickIn_Left);
-  changed();
-  ASSERT_LT(play_while(PlayMode::KickIn_Left, 200), 200);
-  ASSERT_EQ(w().mode, PlayMode::PlayOn);
+  ASSERT_NO_FATAL_FAILURE(kick_in_taken_by(9));
   const Vec2 ahead = Vec2::polar(1.0, pl(taker).body + pl(taker).neck);
   const Vec2 at = pl(taker).pos + ahead * 0.6;
   ball(at, ahead * 0.1);

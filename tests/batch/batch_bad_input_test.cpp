@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/pitch_binary.hpp"
 #include "tests/support/test_files.hpp"
 
 namespace {
@@ -27,17 +28,9 @@ namespace {
 namespace fs = std::filesystem;
 using pitch::testing::TempDir;
 
-const char* kShort = " server::half_time=6 server::nr_extra_halfs=0 server::penalty_shoot_outs=false";
-
-fs::path pitch_binary() {
-  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "tools" / "pitch";
-}
-
-int run_pitch(const std::string& args, const fs::path& out, const fs::path& err) {
-  const std::string cmd = pitch_binary().string() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using pitch::testing::pitch_binary;
+using pitch::testing::run_pitch;
+const char* const kShort = pitch::testing::kShortMatch;
 
 std::string text_of(const fs::path& p) { return pitch::testing::read_text(p.string()); }
 
@@ -53,15 +46,9 @@ void write_lines(const fs::path& p, const std::vector<std::string>& lines) {
   for (const std::string& l : lines) out << l << "\n";
 }
 
-class BatchBadInput : public ::testing::Test {
+class BatchBadInput : public pitch::testing::BinaryTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(pitch_binary())) << pitch_binary() << " is missing: build the pitch_bin target";
-    dir = std::make_unique<TempDir>("pitch_batch_bad");
-  }
-  fs::path path(const std::string& leaf) const { return dir->path / leaf; }
-  std::string p(const std::string& leaf) const { return path(leaf).string(); }
-  std::unique_ptr<TempDir> dir;
+  BatchBadInput() : BinaryTest("pitch_batch_bad") {}
 };
 
 TEST_F(BatchBadInput, RowsOfAnotherRunAreRefusedNamingFileLineAndSeed) {

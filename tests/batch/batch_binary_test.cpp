@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/pitch_binary.hpp"
 #include "tests/support/test_files.hpp"
 #include "tools/batch/batch_row.hpp"
 
@@ -25,18 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using pitch::testing::TempDir;
 
-const char* kShort = " server::half_time=6 server::nr_extra_halfs=0 server::penalty_shoot_outs=false";
-
-// build/tests/test_tools → build/tools/pitch.
-fs::path pitch_binary() {
-  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "tools" / "pitch";
-}
-
-int run_pitch(const std::string& args, const fs::path& out, const fs::path& err) {
-  const std::string cmd = pitch_binary().string() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using pitch::testing::pitch_binary;
+using pitch::testing::run_pitch;
+const char* const kShort = pitch::testing::kShortMatch;
 
 std::string text_of(const fs::path& p) { return pitch::testing::read_text(p.string()); }
 

@@ -3,14 +3,10 @@
 // never PASS on fewer comparisons, nor FAIL rows.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tests/support/pitch_binary.hpp"
 
 namespace {
 
@@ -18,34 +14,18 @@ namespace fs = std::filesystem;
 
 const std::string kData = std::string(PITCH_TEST_DATA) + "/conform/";
 
-fs::path pitch_binary() {
-  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "tools" / "pitch";
-}
-
 struct ConformRun {
   int rc = -1;
   std::string out, err;
 };
 
 ConformRun conform(const std::string& file) {
-  // Files of their own: ctest runs the tests of this file at the same time, in processes of
-  // their own.
-  const fs::path dir = fs::path(::testing::TempDir());
-  const std::string tag = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-                          std::to_string(::getpid()) + "_" + fs::path(file).stem().string();
-  const fs::path out = dir / ("conform_damaged_out_" + tag + ".txt"), err = dir / ("conform_damaged_err_" + tag + ".txt");
-  const std::string cmd = pitch_binary().string() + " conform " + file + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
+  const pitch::testing::TempDir dir("pitch_conform_damaged");  // its own: ctest runs tests at once
+  const fs::path out = dir.path / "out.txt", err = dir.path / "err.txt";
   ConformRun r;
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto read = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  r.out = read(out);
-  r.err = read(err);
+  r.rc = pitch::testing::run_pitch("conform " + file, out, err);
+  r.out = pitch::testing::read_text(out.string());
+  r.err = pitch::testing::read_text(err.string());
   return r;
 }
 

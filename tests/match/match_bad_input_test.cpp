@@ -13,6 +13,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/pitch_binary.hpp"
 #include "tests/support/test_files.hpp"
 
 namespace {
@@ -20,33 +21,21 @@ namespace {
 namespace fs = std::filesystem;
 using pitch::testing::TempDir;
 
-const char* kShort = " server::half_time=6 server::nr_extra_halfs=0 server::penalty_shoot_outs=false";
-
-fs::path pitch_binary() {
-  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "tools" / "pitch";
-}
+using pitch::testing::pitch_binary;
+const char* const kShort = pitch::testing::kShortMatch;
 
 // The whole command runs under `timeout`: a refused value must be refused at once, and a
 // command that plays instead is cut off (exit 124) rather than holding the suite.
 int run_pitch(const std::string& args, const fs::path& out, const fs::path& err, int seconds = 60,
               const std::string& prefix = "") {
-  const std::string cmd = prefix + "timeout " + std::to_string(seconds) + " " + pitch_binary().string() + " " + args +
-                          " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return pitch::testing::run_pitch(args, out, err, prefix + "timeout " + std::to_string(seconds) + " ");
 }
 
 std::string text_of(const fs::path& p) { return pitch::testing::read_text(p.string()); }
 
-class MatchBadInput : public ::testing::Test {
+class MatchBadInput : public pitch::testing::BinaryTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(pitch_binary())) << pitch_binary() << " is missing: build the pitch_bin target";
-    dir = std::make_unique<TempDir>("pitch_match_bad");
-  }
-  fs::path path(const std::string& leaf) const { return dir->path / leaf; }
-  std::string p(const std::string& leaf) const { return path(leaf).string(); }
-  std::unique_ptr<TempDir> dir;
+  MatchBadInput() : BinaryTest("pitch_match_bad") {}
 };
 
 TEST_F(MatchBadInput, TimeValuesNoMatchCanPlayAreRefusedNamingKeyAndValue) {

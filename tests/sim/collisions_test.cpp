@@ -141,6 +141,20 @@ struct ContactModel {
   }
 };
 
+/// The dash line of the off-axis contact.
+const double kContactBody = 20.0 * (kPi / 180.0);
+
+/// l1 (slot 0) 4.5 m behind a standing l2 (slot 1, connected here) along the 20° line; the
+/// model of `size` starts from the same places.
+ContactModel place_for_contact(Simulator& s, double size) {
+  s.connect(Side::Left, 2);
+  const Vec2 l2{0.0, 10.0};
+  const Vec2 l1{l2.x - 4.5 * std::cos(kContactBody), l2.y - 4.5 * std::sin(kContactBody)};
+  s.trainer_move_player(1, l2, 90.0, {});
+  s.trainer_move_player(0, l1, 20.0, {});
+  return ContactModel{size, l1, l2, {0.0, 0.0}, {0.0, 0.0}};
+}
+
 class OffAxisContactTest : public PhysicsTest {
  protected:
   OffAxisContactTest() : PhysicsTest(as_read_from_conf(quiet_params())) {}
@@ -149,13 +163,8 @@ class OffAxisContactTest : public PhysicsTest {
 TEST_F(OffAxisContactTest, SustainedContactAt20DegreesIsExact) {
   const PlayerType& t = sim().type_of(player());
   ASSERT_EQ(t.player_size, 3 * 0.1);  // as the server's conf reader holds 0.3
-  sim().connect(Side::Left, 2);
-  const double body = 20.0 * (kPi / 180.0);
-  const Vec2 l2{0.0, 10.0};
-  const Vec2 l1{l2.x - 4.5 * std::cos(body), l2.y - 4.5 * std::sin(body)};
-  place(1, l2, 90.0);
-  place(0, l1, 20.0);
-  ContactModel m{t.player_size, l1, l2, {0.0, 0.0}, {0.0, 0.0}};
+  const double body = kContactBody;
+  ContactModel m = place_for_contact(sim(), t.player_size);
   int contacts = 0;
   for (int c = 0; c < 14; ++c) {
     sim().execute(0, Command::dash(100.0));
@@ -178,13 +187,8 @@ TEST_F(OffAxisContactTest, SustainedContactAt20DegreesIsExact) {
 TEST_F(CollisionTest, OffAxisContactAmplifiesOneUlpOfSize) {
   const PlayerType& t = sim().type_of(player());
   ASSERT_EQ(t.player_size, 0.3);
-  sim().connect(Side::Left, 2);
-  const double body = 20.0 * (kPi / 180.0);
-  const Vec2 l2{0.0, 10.0};
-  const Vec2 l1{l2.x - 4.5 * std::cos(body), l2.y - 4.5 * std::sin(body)};
-  place(1, l2, 90.0);
-  place(0, l1, 20.0);
-  ContactModel m{3 * 0.1, l1, l2, {0.0, 0.0}, {0.0, 0.0}};
+  const double body = kContactBody;
+  ContactModel m = place_for_contact(sim(), 3 * 0.1);
   double first = 0.0, last = 0.0;
   for (int c = 0; c < 12; ++c) {
     sim().execute(0, Command::dash(100.0));
