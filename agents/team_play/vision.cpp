@@ -50,11 +50,12 @@ double best_neck_direction(const world_model::OwnFrame& f, const std::optional<s
   const int steps = std::clamp(static_cast<int>(std::round((max_neck - min_neck) / sim::deg2rad(kNeckStepDeg))), 1,
                                kMaxNeckSteps);
   const double step = (max_neck - min_neck) / steps;
-  std::array<double, kMaxNeckSteps + 2> delta{};
-  auto add = [&](sim::Vec2 to, double weight) {
+  using Deltas = std::array<double, kMaxNeckSteps + 2>;
+  Deltas delta{}, ball_delta{};  // the players' weights; the ball's, on its own (it may have to be seen)
+  auto add = [&](Deltas& into, sim::Vec2 to, double weight) {
     if (to.r() < sp.visible_distance) {
-      delta[0] += weight;
-      delta[static_cast<std::size_t>(steps + 1)] -= weight;
+      into[0] += weight;
+      into[static_cast<std::size_t>(steps + 1)] -= weight;
       return;
     }
     const double c = sim::normalize_angle(to.th() - body_next - min_neck);
@@ -62,21 +63,17 @@ double best_neck_direction(const world_model::OwnFrame& f, const std::optional<s
       const int lo = std::max(0, static_cast<int>(std::ceil((centre - inside) / step)));
       const int hi = std::min(steps, static_cast<int>(std::floor((centre + inside) / step)));
       if (lo > hi) continue;
-      delta[static_cast<std::size_t>(lo)] += weight;
-      delta[static_cast<std::size_t>(hi + 1)] -= weight;
+      into[static_cast<std::size_t>(lo)] += weight;
+      into[static_cast<std::size_t>(hi + 1)] -= weight;
     }
   };
   for (const auto* team : {&f.mates, &f.opps})
     for (const auto& p : *team) {
       if (!p.enabled || &p == &f.me()) continue;
       const sim::Vec2 to = p.pos + p.vel - eye;
-      add(to, (to.r() > kFarPlayer ? 0.5 : 1.0) * std::min(p.age + 1, kMaxAge));
+      add(delta, to, (to.r() > kFarPlayer ? 0.5 : 1.0) * std::min(p.age + 1, kMaxAge));
     }
-  // The ball, on its own (it may have to be seen).
-  std::array<double, kMaxNeckSteps + 2> ball_delta{};
-  delta.swap(ball_delta);
-  add(ball_next - eye, 1.0);
-  delta.swap(ball_delta);
+  add(ball_delta, ball_next - eye, 1.0);
 
   double best_score = -1.0, best = std::clamp(ball_dir, min_neck, max_neck);
   double players = 0.0, ball_in = 0.0;
