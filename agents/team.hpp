@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/decision_times.hpp"
 #include "sim/command.hpp"
 #include "sim/params.hpp"
 #include "sim/percept.hpp"
@@ -60,6 +61,8 @@ class Agent {
   /// The agent's belief about the match (agents/world_model), read-only, for tools that
   /// measure it against the true world; nullptr for an agent that keeps none.
   virtual const world_model::WorldModel* belief() const { return nullptr; }
+  /// The CPU times of the agent's planned decisions (nullptr for an agent that plans none).
+  virtual const DecisionTimes* decision_times() const { return nullptr; }
 };
 
 /// How one agent is made.

@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <memory>
 #include <queue>
+#include <unordered_map>
 #include <stdexcept>
 #include <vector>
 
@@ -145,10 +146,20 @@ class BestFirst {
     std::vector<TaskRef> children;
     std::vector<Weighted<State>> terminal;
   };
-  struct Memo {
+  // The memo of behaviour values within one decision: (task index, abstract key) → value.
+  struct MemoKey {
     int task_index;
     std::uint64_t key;
-    Evaluation value;
+    bool operator==(const MemoKey&) const = default;
+  };
+  struct MemoHash {
+    std::size_t operator()(const MemoKey& k) const {
+      std::uint64_t h = k.key ^ (static_cast<std::uint64_t>(k.task_index) * 0x9e3779b97f4a7c15ull);
+      h ^= h >> 33;
+      h *= 0xff51afd7ed558ccdull;
+      h ^= h >> 33;
+      return static_cast<std::size_t>(h);
+    }
   };
 
   bool is_behaviour(TaskRef task, const State& s, std::vector<TaskRef>& scratch) const {
@@ -172,10 +183,9 @@ class BestFirst {
     if (!is_behaviour(task, s, sr.children)) return skill_.evaluate(task, s);
     const int ti = domain_.task_index(task);
     const std::uint64_t key = domain_.abstract_key(task, s);
-    for (const Memo& m : memo_)
-      if (m.task_index == ti && m.key == key) return m.value;
+    if (const auto it = memo_.find({ti, key}); it != memo_.end()) return it->second;
     const Evaluation e = best_first(task, s, level);
-    memo_.push_back({ti, key, e});
+    memo_.emplace(MemoKey{ti, key}, e);
     return e;
   }
 
@@ -290,7 +300,7 @@ class BestFirst {
   Skill skill_;
   CompletionRequest request_;
   std::vector<std::unique_ptr<Search>> searches_;
-  std::vector<Memo> memo_;
+  std::unordered_map<MemoKey, Evaluation, MemoHash> memo_;
   std::int64_t decisions_ = 0, nodes_ = 0, expansions_ = 0, order_ = 0;
 };
 

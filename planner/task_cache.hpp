@@ -39,12 +39,14 @@ class TaskCache {
   bool dense() const { return dense_; }
   /// Keys a dense table holds (0 for a hashed one).
   std::uint64_t dense_bound() const { return dense_ ? dense_size_ : 0; }
-  /// A hash table that grows as it fills.
+  /// A hash table that grows as it fills. It allocates at its first entry, so that an
+  /// unused table (most of a large hierarchy's, in one decision) costs nothing to make or
+  /// to clear.
   void make_hashed() {
     dense_ = false;
     dense_size_ = 0;
-    table_.assign(kInitialCapacity, Entry{});
-    keys_.assign(kInitialCapacity, 0);
+    table_.clear();
+    keys_.clear();
     used_ = 0;
   }
   /// Forget every entry, keeping the shape.
@@ -59,6 +61,7 @@ class TaskCache {
   /// The entry of `key`, or an empty one (depth kEmpty).
   const Entry& find(std::uint64_t key) const {
     if (dense_) return key < dense_size_ ? table_[key] : kNone;
+    if (table_.empty()) return kNone;
     const std::size_t mask = table_.size() - 1;
     for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
       if (table_[i].depth == kEmpty) return table_[i];
@@ -102,6 +105,10 @@ class TaskCache {
   // The slot of key in the hashed table, claimed when new (a claimed slot always gets a
   // real depth at once: offer writes every new entry).
   Entry& slot(std::uint64_t key) {
+    if (table_.empty()) {
+      table_.assign(kInitialCapacity, Entry{});
+      keys_.assign(kInitialCapacity, 0);
+    }
     if (2 * (used_ + 1) > table_.size()) grow();
     const std::size_t mask = table_.size() - 1;
     for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {

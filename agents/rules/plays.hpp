@@ -11,6 +11,21 @@ namespace agents::rules {
 std::optional<sim::Command> play_with_ball(const Context& c);
 /// A field player without the ball in play: intercept, block, mark or go home (without_ball.cpp).
 std::optional<sim::Command> play_without_ball(const Context& c);
+// The parts of play_without_ball, for a team that chooses among them itself (without_ball.cpp).
+/// Our second-fastest field player to the ball (0: none), the locked taker left out.
+int second_fastest_mate(const Context& c);
+/// Run to this player's strategic position (attack or defence layout by who controls the ball).
+std::optional<sim::Command> go_home(const Context& c);
+/// Where a presser stands: between the opponents' ball (the lighthouse) and our goal.
+sim::Vec2 block_point(const Context& c);
+std::optional<sim::Command> block(const Context& c);
+/// A defender's man (the opponent nearest its home, within kMarkRadius, in our half, not the
+/// ball's) and the goal-side place to mark him from; none when there is no such man.
+struct Marking {
+  sim::Vec2 man, place;
+};
+std::optional<Marking> marking(const Context& c);
+std::optional<sim::Command> mark(const Context& c);
 /// The goalie in play (goalie.cpp).
 std::optional<sim::Command> goalie_play_on(const Context& c);
 /// The goalie's place between the ball and the goal, facing the ball (goalie.cpp).

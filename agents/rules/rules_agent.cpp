@@ -50,7 +50,7 @@ bool mate_may_touch(const OwnFrame& f, const PlayerView& p) {
 
 }  // namespace
 
-std::optional<sim::Command> rules_decision(const Context& c) {
+std::optional<sim::Command> rules_decision(const Context& c, PlayOnChooser* chooser) {
   const OwnFrame& f = c.f;
   const Situation situation = world_model::situation_of(f.mode(), f.side);
   const bool positioning = situation == Situation::BeforeKickOff || situation == Situation::AfterGoal;
@@ -64,6 +64,7 @@ std::optional<sim::Command> rules_decision(const Context& c) {
       return kick_off_positioning(c);
     case Situation::PlayOn:
       if (c.me().goalie) return goalie_play_on(c);
+      if (chooser != nullptr) return chooser->play_on(c);
       if (f.kickable(c.me()) && c.memory.locked_taker != c.me().unum) return play_with_ball(c);
       return play_without_ball(c);
     case Situation::OurSetPlay:
@@ -88,7 +89,7 @@ void RulesAgent::act(const AgentInput& input, sim::Commands& out) {
     if (!area_) area_.emplace(input.sp(), input.type(input.own_type()));
     remember(f);
     const Context c(f, memory_, *area_);
-    const std::optional<sim::Command> body = rules_decision(c);
+    const std::optional<sim::Command> body = rules_decision(c, chooser_.get());
     if (body) out.push_back(*body);
     if (world_model::situation_of(f.mode(), f.side) != Situation::Idle) {
       if (auto neck = team_play::choose_neck(f, body)) out.push_back(*neck);

@@ -18,12 +18,29 @@
 
 namespace agents::rules {
 
+/// What chooses a field player's body command in play_on in place of the rules (the `maxq`
+/// team plans there; set plays, the goalie, vision and the say stay the rules' own).
+class PlayOnChooser {
+ public:
+  virtual ~PlayOnChooser() = default;
+  virtual std::optional<sim::Command> play_on(const Context& c) = 0;
+  virtual std::unique_ptr<PlayOnChooser> clone() const = 0;
+  /// Decision statistics for the reports (nullptr: none kept).
+  virtual const DecisionTimes* decision_times() const { return nullptr; }
+};
+
 class RulesAgent final : public Agent {
  public:
-  explicit RulesAgent(const AgentSetup& setup) : setup_(setup), wm_(setup.side, setup.unum) {}
+  explicit RulesAgent(const AgentSetup& setup, std::unique_ptr<PlayOnChooser> chooser = nullptr)
+      : setup_(setup), wm_(setup.side, setup.unum), chooser_(std::move(chooser)) {}
+  RulesAgent(const RulesAgent& o)
+      : setup_(o.setup_), wm_(o.wm_), memory_(o.memory_), area_(o.area_), sent_(o.sent_),
+        chooser_(o.chooser_ ? o.chooser_->clone() : nullptr) {}
+  RulesAgent& operator=(const RulesAgent&) = delete;
   void act(const AgentInput& input, sim::Commands& out) override;
   std::unique_ptr<Agent> clone() const override { return std::make_unique<RulesAgent>(*this); }
   const world_model::WorldModel* belief() const override { return &wm_; }
+  const DecisionTimes* decision_times() const override { return chooser_ ? chooser_->decision_times() : nullptr; }
 
   const Memory& memory() const { return memory_; }
   const world_model::WorldModel& world_model() const { return wm_; }
@@ -37,10 +54,11 @@ class RulesAgent final : public Agent {
   Memory memory_;
   std::optional<skills::KickArea> area_;  ///< this player's kick grid (its type's), made at the first cycle
   sim::Commands sent_;
+  std::unique_ptr<PlayOnChooser> chooser_;
 };
 
 /// The body command of one decision (exposed for tests): what `RulesAgent` sends as its body
 /// command for `c`.
-std::optional<sim::Command> rules_decision(const Context& c);
+std::optional<sim::Command> rules_decision(const Context& c, PlayOnChooser* chooser = nullptr);
 
 }  // namespace agents::rules

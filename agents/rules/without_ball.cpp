@@ -14,6 +14,8 @@ using team_play::Line;
 
 const sim::Vec2 kOwnGoal{-field::kPitchHalfLength, 0.0};
 
+}  // namespace
+
 // Our second-fastest field player (0 when none), the locked taker left out.
 int second_fastest_mate(const Context& c) {
   int best = 0, best_cycles = skills::kUnreachable;
@@ -37,17 +39,19 @@ std::optional<sim::Command> go_home(const Context& c) {
   return c.face(c.f.ball, 30.0);
 }
 
+sim::Vec2 block_point(const Context& c) {
+  const sim::Vec2 at = c.lighthouse();
+  return at + (kOwnGoal - at).normalized(std::min(2.0, (kOwnGoal - at).r()));
+}
+
 // Between the opponent's ball and our goal, close to where they will have it.
 std::optional<sim::Command> block(const Context& c) {
-  const sim::Vec2 at = c.lighthouse();
-  const sim::Vec2 target = at + (kOwnGoal - at).normalized(std::min(2.0, (kOwnGoal - at).r()));
+  const sim::Vec2 target = block_point(c);
   if (auto cmd = c.go_to(target, 0.5, c.sp().max_dash_power)) return cmd;
   return c.face(c.f.ball, 20.0);
 }
 
-// A defender's man: the opponent nearest its home, within kMarkRadius, in our half, not the
-// ball's; stand goal-side of it.
-std::optional<sim::Command> mark(const Context& c) {
+std::optional<Marking> marking(const Context& c) {
   const sim::Vec2 home = team_play::strategic_position(c.me().unum, c.lighthouse(), Layout::Defend, c.offside_x());
   const PlayerView* man = nullptr;
   double best = kMarkRadius;
@@ -64,12 +68,15 @@ std::optional<sim::Command> mark(const Context& c) {
   // Goal-side, leaning towards the ball so that a pass to the man can be cut.
   const sim::Vec2 to_goal = (kOwnGoal - man->pos).normalized(1.0);
   const sim::Vec2 to_ball = (c.f.ball - man->pos).normalized(1.0);
-  const sim::Vec2 target = man->pos + (to_goal * 0.7 + to_ball * 0.3).normalized(kMarkDistance);
-  if (auto cmd = c.go_to(target, 0.7, kHomePowerFar)) return cmd;
-  return c.face(c.f.ball, 30.0);
+  return Marking{man->pos, man->pos + (to_goal * 0.7 + to_ball * 0.3).normalized(kMarkDistance)};
 }
 
-}  // namespace
+std::optional<sim::Command> mark(const Context& c) {
+  const std::optional<Marking> m = marking(c);
+  if (!m) return std::nullopt;
+  if (auto cmd = c.go_to(m->place, 0.7, kHomePowerFar)) return cmd;
+  return c.face(c.f.ball, 30.0);
+}
 
 std::optional<sim::Command> play_without_ball(const Context& c) {
   const int unum = c.me().unum;

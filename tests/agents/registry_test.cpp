@@ -22,7 +22,7 @@ TEST(Registry, UnknownTeamNamesItAndTheKnownOnes) {
     agents::make_team("helios");
     FAIL() << "no error";
   } catch (const agents::UnknownTeam& e) {
-    EXPECT_EQ(std::string(e.what()), "unknown team 'helios' (known teams: chaser, rules)");
+    EXPECT_EQ(std::string(e.what()), "unknown team 'helios' (known teams: chaser, maxq, rules)");
   }
 }
 

@@ -313,6 +313,15 @@ TEST_F(PitchBinary, UnknownTeamExitsWithTwo) {
   EXPECT_NE(read_file(out).find("unknown team 'nobody'"), std::string::npos) << read_file(out);
 }
 
+TEST_F(PitchBinary, BadTeamOptionExitsWithTwoNamingIt) {
+  const fs::path out = path("out.txt");
+  EXPECT_EQ(run_pitch("match --left maxq:depth=9", out), 2);
+  EXPECT_NE(read_file(out).find("maxq:depth=9"), std::string::npos) << read_file(out);
+  EXPECT_NE(read_file(out).find("1..4"), std::string::npos) << read_file(out);
+  EXPECT_EQ(run_pitch("batch --left maxq:search=uct --right rules --matches 1", out), 2);
+  EXPECT_NE(read_file(out).find("search='uct'"), std::string::npos) << read_file(out);
+}
+
 TEST_F(PitchBinary, BadParameterExitsWithTwo) {
   const fs::path out = path("out.txt");
   EXPECT_EQ(run_pitch("match server::half_time=soon", out), 2);

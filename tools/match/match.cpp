@@ -291,6 +291,11 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer, c
   result.penalties = world.pen_taken || world.pen_score[0] + world.pen_miss[0] + world.pen_score[1] +
                                                 world.pen_miss[1] > 0;
   result.cycles = world.time;
+  for (int side = 0; side < 2; ++side) {
+    std::vector<const agents::DecisionTimes*> times;
+    for (int unum = 0; unum < sim::kTeamSize; ++unum) times.push_back(runner.agent(side * sim::kTeamSize + unum).decision_times());
+    result.decisions[static_cast<std::size_t>(side)] = agents::summarize(times);
+  }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
@@ -300,6 +305,12 @@ std::string format_result_line(const MatchResult& r) {
   if (r.penalties) line += fmt::format(" (penalties {} - {})", r.pen_score[0], r.pen_score[1]);
   line += fmt::format("  seed {}  cycles {}  wall {:.2f} s  log {}", r.seed, r.cycles, r.wall_seconds,
                       r.log_path.empty() ? "none" : r.log_path);
+  for (int side = 0; side < 2; ++side) {
+    const agents::DecisionSummary& d = r.decisions[static_cast<std::size_t>(side)];
+    if (d.count > 0)
+      line += fmt::format("\ndecisions {}: {}  mean {:.3f} ms  p99 {:.3f} ms  max {:.3f} ms", side == 0 ? "left" : "right",
+                          d.count, d.mean_ms, d.p99_ms, d.max_ms);
+  }
   return line;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/decision_times.hpp"
 #include "sim/params.hpp"
 #include "sim/simulator.hpp"
 
@@ -67,6 +68,8 @@ struct MatchResult {
   int drop_balls = 0;                   ///< drop balls the referee called (set-play timeouts, stuck ball)
   double wall_seconds = 0.0;            ///< measured, never used to decide anything
   std::string log_path;                 ///< the rcg written; empty when none
+  /// Per team (left, right): the CPU time of its planned decisions (count 0: it plans none).
+  std::array<agents::DecisionSummary, 2> decisions{};
 };
 
 /// Called after every step (after the log record is written), before the step is sensed.

@@ -1,0 +1,53 @@
+// The `maxq` player's choice in play: the soccer hierarchy (soccer_domain.hpp) searched from
+// the state its belief gives, by best-first MAXQ-OP or plain MAXQ-OP, and the chosen
+// behaviour turned into this cycle's body command by the shared skills (through the rules
+// team's Context, so that both teams act alike and differ in how they choose).
+#pragma once
+#include <optional>
+
+#include "agents/maxq/maxq_options.hpp"
+#include "agents/maxq/soccer_domain.hpp"
+#include "agents/rules/rules_agent.hpp"
+
+namespace agents::maxq {
+
+/// The planner's input built from one player's view: the decision's constants and the root
+/// state (exposed for tests).
+struct PlannedSituation {
+  DomainSetup setup;
+  SoccerState root;
+};
+PlannedSituation plan_input(const rules::Context& c, int depth);
+
+/// The root's choice and the values behind it (for the plan overlay and tests).
+struct Plan {
+  int behaviour = -1;  ///< the chosen behaviour id
+  double value = 0.0;
+  std::int64_t models = 0;  ///< macro models computed
+};
+
+/// Runs the planner of `options` on `situation` with `domain`.
+Plan plan(SoccerDomain& domain, const PlannedSituation& situation, const MaxqOptions& options);
+
+/// The body command that carries out behaviour `b` (its model `m` from the root state).
+std::optional<sim::Command> carry_out(const rules::Context& c, int b, const Macro& m);
+
+class MaxqChooser final : public rules::PlayOnChooser {
+ public:
+  explicit MaxqChooser(const MaxqOptions& options) : options_(options) {}
+  MaxqChooser(const MaxqChooser& o) : options_(o.options_), times_(o.times_), last_(o.last_) {}
+  std::optional<sim::Command> play_on(const rules::Context& c) override;
+  std::unique_ptr<rules::PlayOnChooser> clone() const override { return std::make_unique<MaxqChooser>(*this); }
+  const DecisionTimes* decision_times() const override { return &times_; }
+  const Plan& last_plan() const { return last_; }
+
+ private:
+  std::optional<sim::Command> decide(const rules::Context& c);
+
+  MaxqOptions options_;
+  SoccerDomain domain_;  ///< its model cache; nothing of it lasts from one decision to the next
+  DecisionTimes times_;
+  Plan last_;
+};
+
+}  // namespace agents::maxq

@@ -1,0 +1,81 @@
+#include "agents/maxq/race.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/field.hpp"
+
+namespace agents::maxq {
+namespace {
+
+namespace field = sim::field;
+
+/// The logistic of race_probability: p = 1 / (1 + exp(-(kRaceBias + kRaceSlope·advantage))).
+/// A tie on paper is lost more often than not (the lower bounds favour the chasers, the
+/// receiver must also control the ball); see the README for the fit.
+constexpr double kRaceBias = -0.5;
+constexpr double kRaceSlope = 0.9;
+/// A lead this large is a certainty for the race (and the clamp of the advantage).
+constexpr int kSureLead = 12;
+
+bool off_pitch(sim::Vec2 p) {
+  return std::fabs(p.x) > field::kPitchHalfLength || std::fabs(p.y) > field::kPitchHalfWidth;
+}
+
+}  // namespace
+
+BallPath ball_path(sim::Vec2 from, sim::Vec2 vel, double decay, double goal_half_width) {
+  BallPath path;
+  path.at[0] = from;
+  path.speed[kPathCycles] = 0.0;
+  sim::Vec2 p = from, v = vel;
+  for (int t = 1; t <= kPathCycles; ++t) {
+    path.speed[static_cast<std::size_t>(t - 1)] = v.r();
+    p += v;
+    v *= decay;
+    path.at[static_cast<std::size_t>(t)] = p;
+    if (path.out == kNever && off_pitch(p)) {
+      path.out = t;
+      if (p.x > field::kPitchHalfLength && std::fabs(p.y) < goal_half_width) path.goal = t;
+    }
+  }
+  return path;
+}
+
+int cycles_to(const Racer& r, sim::Vec2 p) {
+  const double gap = (p - r.pos).r() - r.reach;
+  if (gap <= 0.0) return 0;
+  return r.delay + static_cast<int>(std::ceil(gap / r.speed));
+}
+
+int first_reach(const BallPath& path, const Racer& r) {
+  const int last = std::min(kPathCycles, path.out == kNever ? kPathCycles : path.out - 1);
+  for (int t = 1; t <= last;) {
+    const double run = r.reach + r.speed * std::max(0, t - r.delay);
+    const sim::Vec2 d = path.at[static_cast<std::size_t>(t)] - r.pos;
+    const double d2 = d.x * d.x + d.y * d.y;
+    if (d2 <= run * run) return t;
+    // The gap closes by at most the ball's speed (falling) and the player's each cycle: the
+    // cycles it cannot close are skipped.
+    const double gap = std::sqrt(d2) - run;
+    const double closing = path.speed[static_cast<std::size_t>(t)] + r.speed;
+    t += std::max(1, static_cast<int>(gap / closing));
+  }
+  if (path.out != kNever) return kNever;
+  // The ball at the end of the horizon hardly moves on: reached where it lies.
+  return std::max(kPathCycles + 1, cycles_to(r, path.at[kPathCycles]));
+}
+
+int advantage(int ours, int theirs) {
+  if (ours == kNever) return theirs == kNever ? 0 : -kSureLead;
+  if (theirs == kNever) return kSureLead;
+  return std::clamp(theirs - ours, -kSureLead, kSureLead);
+}
+
+double race_probability(int adv) {
+  if (adv >= kSureLead) return 1.0;
+  if (adv <= -kSureLead) return 0.0;
+  return 1.0 / (1.0 + std::exp(-(kRaceBias + kRaceSlope * adv)));
+}
+
+}  // namespace agents::maxq
