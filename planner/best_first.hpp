@@ -193,22 +193,23 @@ class BestFirst {
   // on the open list when it can still be expanded.
   int add_node(Search& sr, TaskRef task, const State& s, double g, int step, int parent, int max_step) {
     ++nodes_;
-    Node n;
-    n.state = s;
-    n.g = g;
-    n.step = step;
-    n.parent = parent;
+    double value = 0.0;
     const bool terminal = domain_.is_task_terminal(task, s);
     bool open = false;
     if (terminal) {
-      n.value = 0.0;
+      value = 0.0;
     } else if (!domain_.is_active(task, s)) {
-      n.value = -options_.skill.infinity;
+      value = -options_.skill.infinity;
     } else {
-      n.value = domain_.heuristic(task, s);
+      value = domain_.heuristic(task, s);
       open = step < max_step;
     }
-    sr.nodes.push_back(n);
+    Node& n = sr.nodes.emplace_back();  // built in place: a state is copied once
+    n.state = s;
+    n.g = g;
+    n.value = value;
+    n.step = step;
+    n.parent = parent;
     const int id = static_cast<int>(sr.nodes.size()) - 1;
     if (open) {
       sr.open.push_back({g + n.value, order_++, id});

@@ -89,7 +89,8 @@ class TaskCache {
   }
 
  private:
-  static constexpr std::size_t kInitialCapacity = 1024;
+  // Small at first: a large hierarchy stores a few entries in many tasks per decision.
+  static constexpr std::size_t kInitialCapacity = 16;
 
   static std::size_t mix(std::uint64_t k) {
     k ^= k >> 33;

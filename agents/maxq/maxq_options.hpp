@@ -12,7 +12,7 @@ struct MaxqOptions {
   int depth = 3;
   /// MaxSearchNode: node expansions of one best-first search; for search=maxq-op the
   /// evaluations allowed per decision are nodes × kEvaluationsPerNode.
-  int nodes = 24;
+  int nodes = 12;
   Search search = Search::BestFirst;
 };
 

@@ -7,8 +7,6 @@
 #include "agents/skills/catch_area.hpp"
 #include "agents/team_play/formation.hpp"
 #include "agents/team_play/set_play.hpp"
-#include "planner/best_first.hpp"
-#include "planner/maxq_op.hpp"
 
 namespace agents::maxq {
 namespace {
@@ -68,11 +66,13 @@ PlannedSituation plan_input(const rules::Context& c, int depth) {
                                         : Phase::Theirs;
   }
 
-  // The real ball's race, from the interception table.
+  // The real ball's race, from the interception table (the holder's own is not needed).
   RootFacts& r = d.root;
-  const skills::Interception& mine = c.self_intercept();
-  r.actor_cycles = cycles_of(mine.cycles);
-  r.actor_point = mine.point;
+  if (s.holder != me) {
+    const skills::Interception& mine = c.self_intercept();
+    r.actor_cycles = cycles_of(mine.cycles);
+    r.actor_point = mine.point;
+  }
   for (int unum = 1; unum <= sim::kTeamSize; ++unum) {
     if (unum == f.self_unum || unum == c.memory.locked_taker) continue;
     const skills::Interception& it = c.intercept_of(unum - 1);
@@ -108,23 +108,63 @@ PlannedSituation plan_input(const rules::Context& c, int depth) {
   return ps;
 }
 
-Plan plan(SoccerDomain& domain, const PlannedSituation& situation, const MaxqOptions& options) {
-  domain.begin(situation.setup);
-  planner::SplitMix64Source rng(0);  // the searches here draw nothing (no refresh coin)
+namespace {
+
+planner::BestFirst<SoccerDomain>::Options best_first_options(const MaxqOptions& options) {
+  planner::BestFirst<SoccerDomain>::Options o;
+  o.max_search_node = options.nodes;
+  return o;
+}
+planner::MaxqOp<SoccerDomain>::Options maxq_op_options(const MaxqOptions& options) {
+  planner::MaxqOp<SoccerDomain>::Options o;
+  o.refresh_probability = 0.0;  // the searches here draw nothing
+  o.max_evaluations = static_cast<std::int64_t>(options.nodes) * kEvaluationsPerNode;
+  return o;
+}
+
+}  // namespace
+
+Plan Planners::plan(const PlannedSituation& situation, const MaxqOptions& options) {
+  domain_.begin(situation.setup);
+  if (!rng_) rng_ = std::make_unique<planner::SplitMix64Source>(0);
+  // MaxSearchStep is the situation's: the holder's depth, or 1 off the ball.
+  auto bf_options = best_first_options(options);
+  bf_options.max_search_step = situation.setup.attack_depth;
   Plan p;
   if (options.search == Search::BestFirst) {
-    planner::BestFirst<SoccerDomain>::Options o;
-    o.max_search_node = options.nodes;
+    if (!best_first_ || best_first_->options().max_search_node != bf_options.max_search_node ||
+        best_first_->options().max_search_step != bf_options.max_search_step)
+      best_first_ = std::make_unique<planner::BestFirst<SoccerDomain>>(domain_, bf_options, *rng_);
+    best_first_->clear();
+    const auto e = best_first_->evaluate(domain_.root(), situation.root);
+    p.behaviour = e.action;
+    p.value = e.value;
+  } else {
+    if (!maxq_op_ || made_for_.nodes != options.nodes)
+      maxq_op_ = std::make_unique<planner::MaxqOp<SoccerDomain>>(domain_, maxq_op_options(options), *rng_);
+    maxq_op_->clear();
+    const auto e = maxq_op_->evaluate(domain_.root(), situation.root);
+    p.behaviour = e.action;
+    p.value = e.value;
+  }
+  made_for_ = options;
+  p.models = domain_.models();
+  return p;
+}
+
+Plan plan(SoccerDomain& domain, const PlannedSituation& situation, const MaxqOptions& options) {
+  domain.begin(situation.setup);
+  planner::SplitMix64Source rng(0);
+  Plan p;
+  if (options.search == Search::BestFirst) {
+    auto o = best_first_options(options);
     o.max_search_step = situation.setup.attack_depth;
     planner::BestFirst<SoccerDomain> search(domain, o, rng);
     const auto e = search.evaluate(domain.root(), situation.root);
     p.behaviour = e.action;
     p.value = e.value;
   } else {
-    planner::MaxqOp<SoccerDomain>::Options o;
-    o.refresh_probability = 0.0;
-    o.max_evaluations = static_cast<std::int64_t>(options.nodes) * kEvaluationsPerNode;
-    planner::MaxqOp<SoccerDomain> search(domain, o, rng);
+    planner::MaxqOp<SoccerDomain> search(domain, maxq_op_options(options), rng);
     const auto e = search.evaluate(domain.root(), situation.root);
     p.behaviour = e.action;
     p.value = e.value;
@@ -163,11 +203,11 @@ std::optional<sim::Command> MaxqChooser::play_on(const rules::Context& c) {
 std::optional<sim::Command> MaxqChooser::decide(const rules::Context& c) {
   if (c.memory.locked_taker == c.me().unum) return rules::go_home(c);
   const PlannedSituation ps = plan_input(c, options_.depth);
-  last_ = plan(domain_, ps, options_);
+  last_ = planners_.plan(ps, options_);
   if (last_.behaviour < 0) return rules::go_home(c);
   // The hold that has lasted too long (the referee would move play on) is not taken again.
   if (last_.behaviour == kHold && c.memory.hold_cycles >= rules::kMaxHoldCycles) return c.clear();
-  return carry_out(c, last_.behaviour, domain_.macro(ps.root, last_.behaviour));
+  return carry_out(c, last_.behaviour, planners_.domain().macro(ps.root, last_.behaviour));
 }
 
 }  // namespace agents::maxq

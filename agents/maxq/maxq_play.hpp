@@ -8,6 +8,8 @@
 #include "agents/maxq/maxq_options.hpp"
 #include "agents/maxq/soccer_domain.hpp"
 #include "agents/rules/rules_agent.hpp"
+#include "planner/best_first.hpp"
+#include "planner/maxq_op.hpp"
 
 namespace agents::maxq {
 
@@ -26,7 +28,26 @@ struct Plan {
   std::int64_t models = 0;  ///< macro models computed
 };
 
-/// Runs the planner of `options` on `situation` with `domain`.
+/// The planners of one player, kept from one decision to the next for their storage only
+/// (every decision starts from empty caches, so a decision does not depend on the last).
+class Planners {
+ public:
+  Planners() = default;
+  Planners(const Planners&) {}  // a copy makes its own (they refer to their domain)
+  Planners& operator=(const Planners&) = delete;
+  /// Runs the planner of `options` on `situation`.
+  Plan plan(const PlannedSituation& situation, const MaxqOptions& options);
+  const SoccerDomain& domain() const { return domain_; }
+
+ private:
+  SoccerDomain domain_;
+  std::unique_ptr<planner::SplitMix64Source> rng_;
+  std::unique_ptr<planner::BestFirst<SoccerDomain>> best_first_;
+  std::unique_ptr<planner::MaxqOp<SoccerDomain>> maxq_op_;
+  MaxqOptions made_for_;
+};
+
+/// Runs the planner of `options` on `situation` with fresh planners over `domain`.
 Plan plan(SoccerDomain& domain, const PlannedSituation& situation, const MaxqOptions& options);
 
 /// The body command that carries out behaviour `b` (its model `m` from the root state).
@@ -35,7 +56,7 @@ std::optional<sim::Command> carry_out(const rules::Context& c, int b, const Macr
 class MaxqChooser final : public rules::PlayOnChooser {
  public:
   explicit MaxqChooser(const MaxqOptions& options) : options_(options) {}
-  MaxqChooser(const MaxqChooser& o) : options_(o.options_), times_(o.times_), last_(o.last_) {}
+  MaxqChooser(const MaxqChooser& o) = default;
   std::optional<sim::Command> play_on(const rules::Context& c) override;
   std::unique_ptr<rules::PlayOnChooser> clone() const override { return std::make_unique<MaxqChooser>(*this); }
   const DecisionTimes* decision_times() const override { return &times_; }
@@ -45,7 +66,7 @@ class MaxqChooser final : public rules::PlayOnChooser {
   std::optional<sim::Command> decide(const rules::Context& c);
 
   MaxqOptions options_;
-  SoccerDomain domain_;  ///< its model cache; nothing of it lasts from one decision to the next
+  Planners planners_;
   DecisionTimes times_;
   Plan last_;
 };

@@ -15,8 +15,6 @@ namespace field = sim::field;
 /// receiver must also control the ball); see the README for the fit.
 constexpr double kRaceBias = -0.5;
 constexpr double kRaceSlope = 0.9;
-/// A lead this large is a certainty for the race (and the clamp of the advantage).
-constexpr int kSureLead = 12;
 
 bool off_pitch(sim::Vec2 p) {
   return std::fabs(p.x) > field::kPitchHalfLength || std::fabs(p.y) > field::kPitchHalfWidth;
@@ -28,9 +26,12 @@ BallPath ball_path(sim::Vec2 from, sim::Vec2 vel, double decay, double goal_half
   BallPath path;
   path.at[0] = from;
   path.speed[kPathCycles] = 0.0;
+  path.dir = vel.normalized(1.0);
   sim::Vec2 p = from, v = vel;
+  double speed = vel.r();
   for (int t = 1; t <= kPathCycles; ++t) {
-    path.speed[static_cast<std::size_t>(t - 1)] = v.r();
+    path.speed[static_cast<std::size_t>(t - 1)] = speed;  // (the skip in first_reach only needs a bound)
+    speed *= decay;
     p += v;
     v *= decay;
     path.at[static_cast<std::size_t>(t)] = p;
@@ -48,9 +49,15 @@ int cycles_to(const Racer& r, sim::Vec2 p) {
   return r.delay + static_cast<int>(std::ceil(gap / r.speed));
 }
 
-int first_reach(const BallPath& path, const Racer& r) {
-  const int last = std::min(kPathCycles, path.out == kNever ? kPathCycles : path.out - 1);
-  for (int t = 1; t <= last;) {
+int first_reach(const BallPath& path, const Racer& r, int limit) {
+  const int last = std::min({kPathCycles, path.out == kNever ? kPathCycles : path.out - 1, limit});
+  // No point of the straight path is nearer than the player's distance to its line: the
+  // cycles that distance needs are a first lower bound.
+  const sim::Vec2 rel = r.pos - path.at[0];
+  const double off_line = std::fabs(path.dir.x * rel.y - path.dir.y * rel.x);
+  int t = 1;
+  if (off_line > r.reach) t = std::max(t, r.delay + static_cast<int>((off_line - r.reach) / r.speed));
+  while (t <= last) {
     const double run = r.reach + r.speed * std::max(0, t - r.delay);
     const sim::Vec2 d = path.at[static_cast<std::size_t>(t)] - r.pos;
     const double d2 = d.x * d.x + d.y * d.y;
@@ -58,10 +65,10 @@ int first_reach(const BallPath& path, const Racer& r) {
     // The gap closes by at most the ball's speed (falling) and the player's each cycle: the
     // cycles it cannot close are skipped.
     const double gap = std::sqrt(d2) - run;
-    const double closing = path.speed[static_cast<std::size_t>(t)] + r.speed;
+    const double closing = path.speed[static_cast<std::size_t>(t)] * (1.0 + 1e-9) + r.speed;
     t += std::max(1, static_cast<int>(gap / closing));
   }
-  if (path.out != kNever) return kNever;
+  if (path.out != kNever || limit <= kPathCycles) return kNever;
   // The ball at the end of the horizon hardly moves on: reached where it lies.
   return std::max(kPathCycles + 1, cycles_to(r, path.at[kPathCycles]));
 }

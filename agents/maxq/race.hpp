@@ -37,6 +37,7 @@ struct BallPath {
   std::array<double, kPathCycles + 1> speed{};  ///< the ball's speed over the cycle after at[t]
   int out = kNever;
   int goal = kNever;  ///< the first cycle past the goal line x = +52.5 between the posts (own frame)
+  sim::Vec2 dir;      ///< the unit direction of the kick (the path is straight)
 };
 
 /// The path of a ball kicked at `vel` from `from`. `goal_half_width`: half the goal mouth.
@@ -44,11 +45,15 @@ BallPath ball_path(sim::Vec2 from, sim::Vec2 vel, double decay, double goal_half
 
 /// The first cycle t ≥ 1 at which `r` can have the ball of `path` within reach (the ball at
 /// rest after the horizon is reached in closed form); kNever when the ball is off the pitch
-/// first.
-int first_reach(const BallPath& path, const Racer& r);
+/// first, or when it is not reached by cycle `limit` (a race already won by someone else
+/// that early need not be searched further).
+int first_reach(const BallPath& path, const Racer& r, int limit = kNever);
 
 /// The first cycle at which `r` can be within reach of the fixed point `p` (0 when already).
 int cycles_to(const Racer& r, sim::Vec2 p);
+
+/// A lead this large is a certainty for the race (and the clamp of the advantage).
+inline constexpr int kSureLead = 12;
 
 /// Probability that the side ahead on paper by `advantage` cycles (the other side's first
 /// reach minus its own) really gets the ball first: a logistic in the advantage, fitted from

@@ -95,7 +95,7 @@ void SoccerDomain::begin(const DomainSetup& setup) {
 
 std::uint64_t SoccerDomain::hash(const State& s) {
   std::uint64_t h = 0x243f6a8885a308d3ull;
-  for (const sim::Vec2& p : s.pos) h = mix(mix(h, bits(p.x)), bits(p.y));
+  for (const Spot& p : s.pos) h = mix(mix(h, bits(p.x)), bits(p.y));
   h = mix(mix(h, bits(s.ball.x)), bits(s.ball.y));
   h = mix(h, static_cast<std::uint64_t>(s.holder + 1) | static_cast<std::uint64_t>(s.actor) << 8 |
                  static_cast<std::uint64_t>(s.phase) << 16 | static_cast<std::uint64_t>(s.finished + 1) << 24 |
@@ -137,11 +137,12 @@ double SoccerDomain::offside_x(const State& s) const {
   return std::max(second, s.ball.x);
 }
 
-int SoccerDomain::opponents_reach(const State& s, const BallPath& path, int* who) const {
+int SoccerDomain::opponents_reach(const State& s, const BallPath& path, int* who, int limit) const {
   int best = kNever;
   for (int i = kOpponentBase; i < kPlayers; ++i) {
     if (!setup_.players[static_cast<std::size_t>(i)].known) continue;
-    const int t = first_reach(path, racer(s, i));
+    // Only a player faster than the best so far matters.
+    const int t = first_reach(path, racer(s, i), best == kNever ? limit : best - 1);
     if (t < best) {
       best = t;
       if (who != nullptr) *who = i;
@@ -176,14 +177,14 @@ SoccerState SoccerDomain::advance(const State& s, int holder, sim::Vec2 point, i
   for (int i = kOpponentBase; i < kPlayers; ++i) {
     const PlayerInfo& info = setup_.players[static_cast<std::size_t>(i)];
     if (!info.known) continue;
-    sim::Vec2& p = n.pos[static_cast<std::size_t>(i)];
+    const sim::Vec2 p = n.pos[static_cast<std::size_t>(i)];
     const sim::Vec2 to = point - p;
     const double d = to.r();
     if (d < 1e-9) continue;
     const double run = info.speed * std::max(0, cycles - info.delay);
     const bool chases = i == near[0] || i == near[1];
     const double step = chases ? std::min(run, std::max(0.0, d - kChaseStop)) : std::min(run * kShiftShare, d);
-    p += to * (step / d);
+    n.pos[static_cast<std::size_t>(i)] = p + to * (step / d);
   }
   return n;
 }
@@ -267,7 +268,8 @@ Macro SoccerDomain::pass(const State& s, int receiver, int lead) const {
   const int mate = first_reach(path, racer(s, receiver));
   if (mate == kNever) return m;
   int who = -1;
-  const int opp = opponents_reach(s, path, &who);
+  // Beyond the sure lead the race is won whoever comes later.
+  const int opp = opponents_reach(s, path, &who, mate >= kNever - kSureLead ? kNever : mate + kSureLead);
   m.applicable = true;
   m.p = race_probability(advantage(mate, opp));
   m.next_holder = receiver;
@@ -336,10 +338,10 @@ Macro SoccerDomain::clear(const State& s) const {
     int mate_t = kNever, mate = -1;
     for (int i = 1; i < sim::kTeamSize; ++i) {
       if (i == s.actor || !setup_.players[static_cast<std::size_t>(i)].known) continue;
-      const int t = first_reach(path, racer(s, i));
+      const int t = first_reach(path, racer(s, i), mate_t == kNever ? kNever : mate_t - 1);
       if (t < mate_t) mate_t = t, mate = i;
     }
-    const int opp = opponents_reach(s, path);
+    const int opp = opponents_reach(s, path, nullptr, mate_t >= kNever - kSureLead ? kNever : mate_t + kSureLead);
     const int end = std::min(kPathCycles, path.out == kNever ? kPathCycles : path.out - 1);
     m.applicable = true;
     m.target = path.at[static_cast<std::size_t>(end)];

@@ -70,8 +70,20 @@ enum class Phase : std::uint8_t {
   Over,    ///< the attack or the defence has ended (its value already paid)
 };
 
+/// A player's place in a planned state, in single precision: a state is copied at every node
+/// of a search, and centimetres are more than the plan's models resolve.
+struct Spot {
+  float x = 0.0f, y = 0.0f;
+  Spot() = default;
+  Spot(double px, double py) : x(static_cast<float>(px)), y(static_cast<float>(py)) {}
+  Spot(sim::Vec2 v) : x(static_cast<float>(v.x)), y(static_cast<float>(v.y)) {}  // NOLINT: a place is a point
+  operator sim::Vec2() const { return {x, y}; }                                    // NOLINT
+};
+inline sim::Vec2 operator-(Spot a, sim::Vec2 b) { return sim::Vec2(a) - b; }
+inline sim::Vec2 operator-(sim::Vec2 a, Spot b) { return a - sim::Vec2(b); }
+
 struct SoccerState {
-  std::array<sim::Vec2, kPlayers> pos{};  ///< own frame; index unum-1, opponents from kOpponentBase
+  std::array<Spot, kPlayers> pos{};  ///< own frame; index unum-1, opponents from kOpponentBase
   sim::Vec2 ball;
   int holder = -1;   ///< the player with the ball at its feet; -1: loose (the root only)
   int actor = 0;     ///< our player deciding here (the agent at the root, the holder after)
@@ -194,8 +206,8 @@ class SoccerDomain {
   Macro clear(const State& s) const;
   Macro off_ball(const State& s, int b) const;
   /// The first cycle an opponent of s reaches `path` (kNever: none before it leaves the
-  /// pitch); `who` gets its index.
-  int opponents_reach(const State& s, const BallPath& path, int* who = nullptr) const;
+  /// pitch, or by cycle `limit`); `who` gets its index.
+  int opponents_reach(const State& s, const BallPath& path, int* who = nullptr, int limit = kNever) const;
 
   struct Slot {
     std::uint64_t key = 0;

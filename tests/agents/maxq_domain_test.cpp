@@ -48,7 +48,7 @@ sim::Vec2 random_point(sim::Rng& rng, double inset = 2.0) {
 // with one of theirs.
 SoccerState random_state(sim::Rng& rng, DomainSetup& d) {
   SoccerState s;
-  for (sim::Vec2& p : s.pos) p = random_point(rng);
+  for (Spot& p : s.pos) p = random_point(rng);
   s.pos[0] = {-50.0, rng.drand(-5.0, 5.0)};
   s.pos[kOpponentBase] = {50.0, rng.drand(-5.0, 5.0)};
   s.actor = 1 + rng.irand(sim::kTeamSize - 1);
@@ -312,6 +312,15 @@ TEST(MaxqDecision, SameInputSameChoiceAndBudgetsAreCounts) {
   // A larger node budget computes more models.
   o.nodes = 32;
   EXPECT_GT(plan(a, ps, o).models, pa.models);
+  // Planners kept from decision to decision (as the agent keeps them) decide as fresh ones.
+  Planners kept;
+  for (const int nodes : {4, 32, 4}) {
+    o.nodes = nodes;
+    const Plan fresh = plan(b, ps, o), again = kept.plan(ps, o);
+    EXPECT_EQ(fresh.behaviour, again.behaviour);
+    EXPECT_EQ(fresh.value, again.value);
+    EXPECT_EQ(fresh.models, again.models);
+  }
 }
 
 // --- the team's options ---------------------------------------------------------------

@@ -332,12 +332,47 @@ TEST_F(MalformedResults, ErrorsNameFileLineAndKey) {
   expect_error(with_key(0, "seed", "one") + "\n", path + ":1: key 'seed'");
   expect_error(with_key(0, "shard", "4/3") + "\n", path + ":1: key 'shard'");
   expect_error(lines[0] + "\n[1, 2]\n", path + ":2: not a JSON object");
+  // Decision times: two sides, and the histogram must add up to the count.
+  const nlohmann::json side = {{"n", 3}, {"sum", 1.5}, {"max", 0.9}, {"hist", {{"40", 2}, {"41", 1}}}};
+  expect_error(lines[0] + "\n" + with_key(1, "decision_ms", nlohmann::json::array({side})) + "\n",
+               path + ":2: key 'decision_ms': expected an array of two objects");
+  nlohmann::json short_hist = side;
+  short_hist["hist"]["41"] = 0;
+  expect_error(lines[0] + "\n" + with_key(1, "decision_ms", nlohmann::json::array({side, short_hist})) + "\n",
+               path + ":2: key 'decision_ms': hist counts add up to 2, not n");
+  nlohmann::json far_bucket = side;
+  far_bucket["hist"] = {{"400", 3}};
+  expect_error(lines[0] + "\n" + with_key(1, "decision_ms", nlohmann::json::array({side, far_bucket})) + "\n",
+               path + ":2: key 'decision_ms': hist bucket '400' out of range");
   try {
     pitch::read_results((dir->path / "none.jsonl").string(), false);
     ADD_FAILURE();
   } catch (const pitch::ResultFileError& e) {
     EXPECT_NE(std::string(e.what()).find("none.jsonl: cannot open"), std::string::npos) << e.what();
   }
+}
+
+// A planning team's decision times go into its rows and come back from the file exactly; the
+// summary merges them per team.
+TEST(BatchRun, DecisionTimesOfAPlanningTeamRoundTrip) {
+  TempDir dir("pitch_batch_decisions");
+  const fs::path out = dir.path / "r.jsonl";
+  pitch::BatchConfig c = short_run(out, 2, 1);
+  c.run.team_a = "maxq";
+  c.run.team_b = "rules";
+  pitch::run_batch(c);
+  const pitch::ResultsFile file = pitch::read_results(out.string(), false);
+  ASSERT_EQ(file.rows.size(), 2u);
+  for (const pitch::MatchRow& r : file.rows) {
+    const std::size_t maxq_side = r.a_left ? 0 : 1;
+    EXPECT_GT(r.decisions[maxq_side].count, 100);
+    EXPECT_EQ(r.decisions[1 - maxq_side].count, 0);  // the rules team plans nothing
+    EXPECT_EQ(pitch::row_line(pitch::read_results(out.string(), false).rows[0]), pitch::row_line(file.rows[0]));
+  }
+  const pitch::BatchSummary s = pitch::summarize(file.run, file.rows);
+  EXPECT_EQ(s.means[0].decisions.count, file.rows[0].decisions[0].count + file.rows[1].decisions[1].count);
+  EXPECT_NE(pitch::format_summary(s).find("decision CPU of team A"), std::string::npos);
+  EXPECT_EQ(pitch::format_summary(s).find("decision CPU of team B"), std::string::npos);
 }
 
 }  // namespace

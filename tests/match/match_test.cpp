@@ -190,7 +190,7 @@ TEST(Match, PlaysWithTheDebugFullstateOnAndStaysDeterministic) {
 TEST(Bench, SignatureIsStableRunToRun) {
   const pitch::BenchResult a = pitch::run_bench();
   const pitch::BenchResult b = pitch::run_bench();
-  ASSERT_EQ(a.matches.size(), 5u);
+  ASSERT_EQ(a.matches.size(), 7u);
   EXPECT_EQ(a.signature, b.signature);
   for (std::size_t i = 0; i < a.matches.size(); ++i) {
     EXPECT_EQ(a.matches[i].signature, b.matches[i].signature);
@@ -204,12 +204,13 @@ TEST(Bench, SignatureIsStableRunToRun) {
 // value and names the old and new signatures in its message.
 TEST(Bench, SignatureIsPinned) {
   const pitch::BenchResult b = pitch::run_bench();
-  EXPECT_EQ(fmt::format("{:016x}", b.signature), "c33fa1396d1fa924");
+  EXPECT_EQ(fmt::format("{:016x}", b.signature), "b4c4d13be1353272");
   // The bench matches score, so goals and the restarts after them are in the signature.
   int goals = 0;
   for (const auto& m : b.matches) goals += m.result.score[0] + m.result.score[1];
   EXPECT_GE(goals, 3);
-  EXPECT_EQ(b.steps, 4280);
+  EXPECT_EQ(b.steps, 5880);
+  EXPECT_EQ(b.positions, 4 * pitch::kBenchPositions);
 }
 
 TEST(Match, SavedStatePlaysOn) {

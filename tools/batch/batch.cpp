@@ -73,6 +73,7 @@ MatchRow play_one(const BatchConfig& config, const sim::ServerParams& sp, int in
   row.pass_attempts = collector.pass_attempts();
   row.checks = checks.checks();
   row.cycles = result.cycles;
+  row.decisions = result.decision_histograms;
   row.log = m.write_log ? m.log_path : std::string();
   return row;
 }

@@ -120,6 +120,44 @@ RunInfo parse_header(const json& j, const Where& w) {
   return run;
 }
 
+// "decision_ms": two objects {"n", "sum", "max", "hist": {bucket: count}}; the counts must add up.
+std::array<agents::DecisionHistogram, 2> get_decisions(const json& j, const Where& w) {
+  const json& d = j["decision_ms"];
+  auto bad = [&](const std::string& why) { w.fail("decision_ms", why + ", found " + d.dump().substr(0, 200)); };
+  if (!d.is_array() || d.size() != 2) bad("expected an array of two objects");
+  std::array<agents::DecisionHistogram, 2> out;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const json& o = d[side];
+    if (!o.is_object() || !o.contains("n") || !o.contains("sum") || !o.contains("max") || !o.contains("hist"))
+      bad("each side needs n, sum, max and hist");
+    agents::DecisionHistogram& h = out[side];
+    if (!o["n"].is_number_integer() || o["n"].get<long long>() < 0) bad("n must be a count");
+    if (!o["sum"].is_number() || !o["max"].is_number() || o["sum"].get<double>() < 0 || o["max"].get<double>() < 0)
+      bad("sum and max must be non-negative numbers");
+    h.count = o["n"].get<long long>();
+    h.sum_ms = o["sum"].get<double>();
+    h.max_ms = o["max"].get<double>();
+    if (!o["hist"].is_object()) bad("hist must be an object");
+    std::int64_t total = 0;
+    for (const auto& [key, value] : o["hist"].items()) {
+      int k = -1;
+      try {
+        std::size_t used = 0;
+        k = std::stoi(key, &used);
+        if (used != key.size()) k = -1;
+      } catch (const std::exception&) {
+        k = -1;
+      }
+      if (k < 0 || k >= agents::DecisionHistogram::kBuckets) bad("hist bucket '" + key + "' out of range");
+      if (!value.is_number_integer() || value.get<long long>() < 0) bad("hist counts must be counts");
+      h.counts[static_cast<std::size_t>(k)] = value.get<long long>();
+      total += value.get<long long>();
+    }
+    if (total != h.count) bad("hist counts add up to " + std::to_string(total) + ", not n");
+  }
+  return out;
+}
+
 MatchRow parse_row(const json& j, const Where& w, const RunInfo& run) {
   if (!j.is_object()) w.fail_line("not a JSON object");
   MatchRow r;
@@ -177,6 +215,7 @@ MatchRow parse_row(const json& j, const Where& w, const RunInfo& run) {
   r.cycles = static_cast<int>(get_integer(j, "cycles", w, 0, 1000000000));
   r.wall_s = get_number(j, "wall_s", w);
   r.cpu_s = get_number(j, "cpu_s", w);
+  if (j.find("decision_ms") != j.end()) r.decisions = get_decisions(j, w);
   if (j.find("log") != j.end()) r.log = get_string(j, "log", w);
   // The sides follow from the run and the index: odd indices put team B on the left.
   const bool expect_a_left = r.index % 2 == 0;
@@ -278,6 +317,16 @@ std::string row_line(const MatchRow& r) {
   j["cycles"] = r.cycles;
   j["wall_s"] = r.wall_s;
   j["cpu_s"] = r.cpu_s;
+  if (r.decisions[0].count > 0 || r.decisions[1].count > 0) {
+    json d = json::array();
+    for (const agents::DecisionHistogram& h : r.decisions) {
+      json hist = json::object();
+      for (int k = 0; k < agents::DecisionHistogram::kBuckets; ++k)
+        if (h.counts[static_cast<std::size_t>(k)] > 0) hist[std::to_string(k)] = h.counts[static_cast<std::size_t>(k)];
+      d.push_back({{"n", h.count}, {"sum", h.sum_ms}, {"max", h.max_ms}, {"hist", hist}});
+    }
+    j["decision_ms"] = d;
+  }
   if (!r.log.empty()) j["log"] = r.log;
   return j.dump();
 }

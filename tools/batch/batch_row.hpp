@@ -14,6 +14,9 @@
 //    "back_pass_catches":[0,0],"catch_faults":[0,0],"free_kick_faults":[0,0],
 //    "lowest_stamina":[5210.4,4880.2],"cycles":6000,"wall_s":0.91,"cpu_s":0.90,"log":"logs/match-00042.rcg"}
 // The keys from pass_attempts to lowest_stamina were added later: rows without them read as 0.
+// A team that plans (maxq) adds its measured decision times per side:
+//    "decision_ms":[{"n":27000,"sum":1404.2,"max":2.39,"hist":{"30":120,...}},{"n":0,...}]
+// (hist: quarter-octave bucket → decisions, agents::DecisionHistogram).
 // Arrays are [left, right] (sides, not teams; a_side says where team A played).
 // "log" is present only when logs were kept. wall_s and cpu_s are measurements; they
 // never decide anything and are ignored when rows are compared.
@@ -25,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/decision_times.hpp"
 #include "tools/match/match_stats.hpp"
 #include "tools/match/play_checks.hpp"
 
@@ -80,6 +84,7 @@ struct MatchRow {
   int cycles = 0;
   double wall_s = 0.0;
   double cpu_s = 0.0;
+  std::array<agents::DecisionHistogram, 2> decisions{};  ///< per side, measured (count 0: no planner)
   std::string log;                   ///< empty: no log kept
 
   /// Equal in everything but the measured times.

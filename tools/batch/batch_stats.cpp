@@ -197,6 +197,7 @@ BatchSummary summarize(const RunInfo& run, const std::vector<MatchRow>& rows_in)
       m.catch_faults += r->checks.catch_faults[side];
       m.free_kick_faults += r->checks.free_kick_faults[side];
       m.lowest_stamina += r->checks.lowest_stamina[side];
+      m.decisions.merge(r->decisions[side]);
     }
     s.stuck_spells += r->checks.stuck_spells;
     s.set_play_timeouts += r->checks.set_play_timeouts;
@@ -273,6 +274,12 @@ std::string format_summary(const BatchSummary& s) {
                    kStuckCycles, s.stuck_spells, s.set_play_timeouts);
   o += fmt::format("  cycles per match {:.1f}; measured: wall {:.1f} s, CPU {:.1f} s summed over matches\n",
                    s.mean_cycles, s.wall_s, s.cpu_s);
+  for (std::size_t t = 0; t < 2; ++t) {
+    const agents::DecisionHistogram& d = s.means[t].decisions;
+    if (d.count == 0) continue;
+    o += fmt::format("  decision CPU of team {} ({} decisions): mean {:.3f} ms, p99 {:.3f} ms (bin edge), max {:.3f} ms\n",
+                     t == 0 ? "A" : "B", d.count, d.sum_ms / static_cast<double>(d.count), d.quantile_ms(0.99), d.max_ms);
+  }
   return o;
 }
 
@@ -315,6 +322,12 @@ std::string summary_json(const BatchSummary& s) {
         {"pass_attempts", m.pass_attempts}, {"pass_completion", m.pass_completion},
         {"back_pass_catches", m.back_pass_catches}, {"catch_faults", m.catch_faults},
         {"free_kick_faults", m.free_kick_faults}, {"lowest_stamina", m.lowest_stamina}};
+    if (m.decisions.count > 0)
+      j[t == 0 ? "decisions_a" : "decisions_b"] = {
+          {"n", m.decisions.count},
+          {"mean_ms", m.decisions.sum_ms / static_cast<double>(m.decisions.count)},
+          {"p99_ms", m.decisions.quantile_ms(0.99)},
+          {"max_ms", m.decisions.max_ms}};
   }
   ojson hist = ojson::object();
   for (const auto& [d, c] : s.goal_diff_histogram) hist[std::to_string(d)] = c;

@@ -58,6 +58,7 @@ struct TeamMeans {
   double pass_completion = 0;  ///< passes completed over passes attempted, all matches together (0: none)
   double back_pass_catches = 0, catch_faults = 0, free_kick_faults = 0;
   double lowest_stamina = 0;   ///< mean over matches of the match's lowest team-mean stamina
+  agents::DecisionHistogram decisions;  ///< every planned decision of the team (measured)
 };
 
 /// The summary of a set of rows of one run.

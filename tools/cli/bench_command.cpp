@@ -20,8 +20,8 @@ void add_bench_command(CLI::App& app) {
         std::cout << fmt::format("match seed {}: {} {} - {} {}  cycles {}  steps {}  signature {:016x}\n", r.seed,
                                  r.teams[0], r.score[0], r.score[1], r.teams[1], r.cycles, r.steps, m.signature);
       }
-      std::cout << fmt::format("signature {:016x}  matches {}  steps {}  wall {:.3f} s  ({:.0f} steps/s)\n",
-                               b.signature, b.matches.size(), b.steps, b.wall_seconds,
+      std::cout << fmt::format("signature {:016x}  matches {}  steps {}  positions {}  wall {:.3f} s  ({:.0f} steps/s)\n",
+                               b.signature, b.matches.size(), b.steps, b.positions, b.wall_seconds,
                                b.wall_seconds > 0 ? b.steps / b.wall_seconds : 0.0)
                 << std::flush;
     } catch (const std::exception& e) {

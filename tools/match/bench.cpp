@@ -1,9 +1,11 @@
 #include "tools/match/bench.hpp"
 
+#include <bit>
 #include <chrono>
 #include <iterator>
 #include <utility>
 
+#include "agents/maxq/situations.hpp"
 #include "sim/match.hpp"
 #include "sim/state_hash.hpp"
 
@@ -14,9 +16,12 @@ std::vector<MatchConfig> bench_matches() {
   // chaser vs chaser on seeds whose short matches score, so that goals, kick-offs after them
   // and both teams' attacks are in the signature; then the rule-based team against the
   // chaser and against itself, so that every decision of theirs shows too.
-  const std::pair<const char*, const char*> teams[] = {
-      {"chaser", "chaser"}, {"chaser", "chaser"}, {"chaser", "chaser"}, {"rules", "chaser"}, {"rules", "rules"}};
-  const std::uint64_t seeds[] = {5u, 7u, 12u, 3u, 4u};
+  // The MAXQ-OP team, at its defaults and in plain maxq-op search, against the rules team and
+  // itself, so that its decisions show as well.
+  const std::pair<const char*, const char*> teams[] = {{"chaser", "chaser"}, {"chaser", "chaser"}, {"chaser", "chaser"},
+                                                       {"rules", "chaser"},  {"rules", "rules"},   {"maxq", "rules"},
+                                                       {"maxq:search=maxq-op", "maxq"}};
+  const std::uint64_t seeds[] = {5u, 7u, 12u, 3u, 4u, 6u, 8u};
   for (std::size_t i = 0; i < std::size(seeds); ++i) {
     MatchConfig c;
     c.left_team = teams[i].first;
@@ -47,6 +52,19 @@ BenchResult run_bench() {
     m.signature = one.value();
     bench.steps += m.result.steps;
     bench.matches.push_back(m);
+  }
+  // The planner's choices on a fixed set of positions, at every depth: behaviour and value.
+  static const sim::ServerParams sp;
+  agents::maxq::Planners planners;
+  for (int depth = 1; depth <= 4; ++depth) {
+    agents::maxq::MaxqOptions o;
+    o.depth = depth;
+    for (const agents::maxq::PlannedSituation& ps : agents::maxq::sample_situations(7, kBenchPositions, depth, sp)) {
+      const agents::maxq::Plan p = planners.plan(ps, o);
+      all.add_u64(static_cast<std::uint64_t>(p.behaviour));
+      all.add_u64(std::bit_cast<std::uint64_t>(p.value));
+      ++bench.positions;
+    }
   }
   bench.signature = all.value();
   bench.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

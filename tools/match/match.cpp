@@ -295,6 +295,7 @@ MatchResult run_match(const MatchConfig& config, const StepObserver& observer, c
     std::vector<const agents::DecisionTimes*> times;
     for (int unum = 0; unum < sim::kTeamSize; ++unum) times.push_back(runner.agent(side * sim::kTeamSize + unum).decision_times());
     result.decisions[static_cast<std::size_t>(side)] = agents::summarize(times);
+    result.decision_histograms[static_cast<std::size_t>(side)] = agents::histogram(times);
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -70,6 +70,7 @@ struct MatchResult {
   std::string log_path;                 ///< the rcg written; empty when none
   /// Per team (left, right): the CPU time of its planned decisions (count 0: it plans none).
   std::array<agents::DecisionSummary, 2> decisions{};
+  std::array<agents::DecisionHistogram, 2> decision_histograms{};  ///< the same times, binned
 };
 
 /// Called after every step (after the log record is written), before the step is sensed.
