@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "agents/decision_times.hpp"
+#include "agents/plan_view.hpp"
 #include "sim/command.hpp"
 #include "sim/params.hpp"
 #include "sim/percept.hpp"
@@ -63,6 +64,8 @@ class Agent {
   virtual const world_model::WorldModel* belief() const { return nullptr; }
   /// The CPU times of the agent's planned decisions (nullptr for an agent that plans none).
   virtual const DecisionTimes* decision_times() const { return nullptr; }
+  /// What the agent's last planned decision valued (nullptr: it plans none, or has not yet).
+  virtual const PlanView* plan_view() const { return nullptr; }
 };
 
 /// How one agent is made.

@@ -33,6 +33,7 @@
 #include <memory>
 #include <queue>
 #include <unordered_map>
+#include <utility>
 #include <stdexcept>
 #include <vector>
 
@@ -101,6 +102,21 @@ class BestFirst {
   /// Node expansions since construction or clear() (MaxSearchNode counts these per search).
   std::int64_t expansions() const { return expansions_; }
   const Options& options() const { return options_; }
+
+  /// The children valued at the root node of the last search at nesting `level` (0: the
+  /// task given to decide/evaluate; 1: the behaviour searched inside its first expansion,
+  /// and so on): each child's first primitive action and its Q, in the domain's order.
+  /// For explanations (which alternatives came close); empty when there was none.
+  std::vector<std::pair<Action, double>> root_choices(int level) const {
+    std::vector<std::pair<Action, double>> out;
+    if (level < 0 || level >= static_cast<int>(searches_.size())) return out;
+    const Search& sr = *searches_[static_cast<std::size_t>(level)];
+    if (sr.nodes.empty()) return out;
+    const Node& root = sr.nodes[0];
+    for (int c = root.first_choice; c >= 0 && c < root.first_choice + root.num_choices; ++c)
+      out.emplace_back(sr.choices[static_cast<std::size_t>(c)].action, sr.choices[static_cast<std::size_t>(c)].q);
+    return out;
+  }
 
   /// V(task, s) as this planner computes it (a search for a behaviour task, MAXQ-OP for a
   /// skill, R for a primitive).

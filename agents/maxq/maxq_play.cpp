@@ -15,6 +15,9 @@ namespace {
 /// longer are not passed to (rules: kMaxReceiverAge).
 constexpr int kOpponentMaxAge = 10;
 
+/// Options a plan view keeps (the chosen one and the best alternatives).
+constexpr std::size_t kViewOptions = 5;
+
 int cycles_of(int skills_cycles) { return skills_cycles == skills::kUnreachable ? kNever : skills_cycles; }
 
 // A player believed on the ball now (seen lately within its kickable area and a little).
@@ -139,6 +142,8 @@ Plan Planners::plan(const PlannedSituation& situation, const MaxqOptions& option
     const auto e = best_first_->evaluate(domain_.root(), situation.root);
     p.behaviour = e.action;
     p.value = e.value;
+    // Root is searched at level 0; the Attack or Defense search inside it at level 1.
+    p.choices = best_first_->root_choices(1);
   } else {
     if (!maxq_op_ || made_for_.nodes != options.nodes)
       maxq_op_ = std::make_unique<planner::MaxqOp<SoccerDomain>>(domain_, maxq_op_options(options), *rng_);
@@ -173,6 +178,22 @@ Plan plan(SoccerDomain& domain, const PlannedSituation& situation, const MaxqOpt
   return p;
 }
 
+std::string behaviour_name(int b) {
+  if (b >= kShootBase && b < kPassBase) return "shot";
+  if (b >= kPassBase && b < kDribbleBase) return "pass " + std::to_string((b - kPassBase) / kLeads + 1);
+  if (b >= kDribbleBase && b < kHold) return "dribble";
+  switch (b) {
+    case kHold: return "hold";
+    case kClear: return "clear";
+    case kIntercept: return "intercept";
+    case kPosition: return "position";
+    case kBlock: return "block";
+    case kMark: return "mark";
+    case kFormation: return "formation";
+    default: return "none";
+  }
+}
+
 std::optional<sim::Command> carry_out(const rules::Context& c, int b, const Macro& m) {
   const bool pressed = c.fastest_opp_cycles() <= rules::kPressedCycles;
   if (b >= kShootBase && b < kPassBase) return c.kick_to(m.target, c.max_speed(m.target, pressed ? 1 : 2));
@@ -200,10 +221,39 @@ std::optional<sim::Command> MaxqChooser::play_on(const rules::Context& c) {
   return cmd;
 }
 
+void MaxqChooser::record_view(const rules::Context& c, const PlannedSituation& ps) {
+  const SoccerDomain& d = planners_.domain();
+  const double sign = c.f.sign;
+  view_.unum = c.me().unum;
+  view_.holder = ps.root.holder == ps.root.actor;
+  view_.from = (view_.holder ? ps.root.ball : c.me().pos) * sign;
+  view_.options.clear();
+  std::vector<std::pair<int, double>> choices = last_.choices;
+  if (choices.empty() && last_.behaviour >= 0) choices.emplace_back(last_.behaviour, last_.value);
+  std::stable_sort(choices.begin(), choices.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (choices.size() > kViewOptions) choices.resize(kViewOptions);  // the chosen one is the first
+  for (const auto& [b, q] : choices) {
+    if (b < 0 || q <= -1e5) continue;  // inapplicable
+    const Macro& m = d.macro(ps.root, b);
+    PlanView::Option o;
+    o.kind = b < kPassBase ? PlanView::Option::Kind::Shot
+             : b < kDribbleBase ? PlanView::Option::Kind::Pass
+             : b < kHold ? PlanView::Option::Kind::Dribble
+                         : PlanView::Option::Kind::Other;
+    o.label = behaviour_name(b);
+    const sim::Vec2 to = o.kind == PlanView::Option::Kind::Other ? (m.p > 0.0 ? m.point : ps.root.ball) : m.target;
+    o.to = to * sign;
+    o.value = q;
+    o.chosen = b == last_.behaviour;
+    view_.options.push_back(o);
+  }
+}
+
 std::optional<sim::Command> MaxqChooser::decide(const rules::Context& c) {
   if (c.memory.locked_taker == c.me().unum) return rules::go_home(c);
   const PlannedSituation ps = plan_input(c, options_.depth);
   last_ = planners_.plan(ps, options_);
+  record_view(c, ps);
   if (last_.behaviour < 0) return rules::go_home(c);
   // The hold that has lasted too long (the referee would move play on) is not taken again.
   if (last_.behaviour == kHold && c.memory.hold_cycles >= rules::kMaxHoldCycles) return c.clear();

@@ -4,6 +4,9 @@
 // team's Context, so that both teams act alike and differ in how they choose).
 #pragma once
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "agents/maxq/maxq_options.hpp"
 #include "agents/maxq/soccer_domain.hpp"
@@ -26,7 +29,13 @@ struct Plan {
   int behaviour = -1;  ///< the chosen behaviour id
   double value = 0.0;
   std::int64_t models = 0;  ///< macro models computed
+  /// Best-first only: the options valued at the top of the Attack (or Defense) search, with
+  /// their Q values, in the domain's order.
+  std::vector<std::pair<int, double>> choices;
 };
+
+/// A behaviour's name for people ("pass 11", "shot", "dribble 30°", "hold", ...).
+std::string behaviour_name(int b);
 
 /// The planners of one player, kept from one decision to the next for their storage only
 /// (every decision starts from empty caches, so a decision does not depend on the last).
@@ -60,15 +69,18 @@ class MaxqChooser final : public rules::PlayOnChooser {
   std::optional<sim::Command> play_on(const rules::Context& c) override;
   std::unique_ptr<rules::PlayOnChooser> clone() const override { return std::make_unique<MaxqChooser>(*this); }
   const DecisionTimes* decision_times() const override { return &times_; }
+  const PlanView* plan_view() const override { return view_.unum == 0 ? nullptr : &view_; }
   const Plan& last_plan() const { return last_; }
 
  private:
   std::optional<sim::Command> decide(const rules::Context& c);
+  void record_view(const rules::Context& c, const PlannedSituation& ps);
 
   MaxqOptions options_;
   Planners planners_;
   DecisionTimes times_;
   Plan last_;
+  PlanView view_;
 };
 
 }  // namespace agents::maxq

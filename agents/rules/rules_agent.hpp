@@ -27,6 +27,7 @@ class PlayOnChooser {
   virtual std::unique_ptr<PlayOnChooser> clone() const = 0;
   /// Decision statistics for the reports (nullptr: none kept).
   virtual const DecisionTimes* decision_times() const { return nullptr; }
+  virtual const PlanView* plan_view() const { return nullptr; }
 };
 
 class RulesAgent final : public Agent {
@@ -41,6 +42,7 @@ class RulesAgent final : public Agent {
   std::unique_ptr<Agent> clone() const override { return std::make_unique<RulesAgent>(*this); }
   const world_model::WorldModel* belief() const override { return &wm_; }
   const DecisionTimes* decision_times() const override { return chooser_ ? chooser_->decision_times() : nullptr; }
+  const PlanView* plan_view() const override { return chooser_ ? chooser_->plan_view() : nullptr; }
 
   const Memory& memory() const { return memory_; }
   const world_model::WorldModel& world_model() const { return wm_; }

@@ -12,6 +12,9 @@
 #include "tools/cli/seed_option.hpp"
 #include "tools/match/match.hpp"
 #include "tools/render_jobs/match_frames.hpp"
+#include "tools/render_jobs/plan_overlay.hpp"
+#include "agents/team.hpp"
+#include "sim/match.hpp"
 #include "tools/match/overrides.hpp"
 
 namespace pitch {
@@ -23,11 +26,18 @@ struct FrameArgs {
   std::optional<int> every;  ///< absent: not given
   std::string snapshots;
   std::string size = "1280x832";
+  std::string overlay;         ///< "plan" or empty
+  std::string overlay_player;  ///< left:N / right:N, empty: the ball holder
 
-  bool wanted() const { return !dir.empty() || every.has_value() || !snapshots.empty(); }
+  bool wanted() const {
+    return !dir.empty() || every.has_value() || !snapshots.empty() || !overlay.empty() || !overlay_player.empty();
+  }
   // Throws RenderInputError.
   LiveFrameOptions options() const {
     if (dir.empty()) throw RenderInputError("--every and --snapshot need --frames DIR (where the frames go)");
+    if (!overlay.empty() && overlay != "plan")
+      throw RenderInputError("--overlay '" + overlay + "': the overlays are: plan");
+    if (!overlay_player.empty() && overlay.empty()) throw RenderInputError("--overlay-player needs --overlay plan");
     if (every && *every < 1)
       throw RenderInputError("--every " + std::to_string(*every) + ": expected a number of cycles >= 1");
     LiveFrameOptions o;
@@ -81,6 +91,10 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--every", frames->every, "a frame every N cycles (default with --frames alone: 1)");
   cmd->add_option("--snapshot", frames->snapshots, "frames at these cycles, e.g. 1500,3000");
   cmd->add_option("--frame-size", frames->size, "frame size WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--overlay", frames->overlay,
+                  "draw over the frames: plan (a planning team's last decision: its best options and their values)");
+  cmd->add_option("--overlay-player", frames->overlay_player,
+                  "whose plan --overlay plan draws: left:N or right:N (default: the ball holder's)");
   cmd->allow_extras();
   cmd->callback([cmd, config, frames] {
     try {
@@ -93,8 +107,18 @@ void add_match_command(CLI::App& app) {
       throw CLI::RuntimeError(kExitBadInput);
     }
     std::unique_ptr<LiveFrameWriter> writer;
+    std::unique_ptr<PlanTracker> plans;
     try {
       if (frames->wanted()) writer = std::make_unique<LiveFrameWriter>(frames->options());
+      if (!frames->overlay.empty()) {
+        PlanSubject subject;
+        if (!frames->overlay_player.empty()) subject = parse_plan_subject(frames->overlay_player);
+        plans = std::make_unique<PlanTracker>(subject);
+        writer->set_overlay_source([&plans](int time) { return plans->overlays(time); });
+      }
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "pitch match: " << e.what() << "\n";
+      throw CLI::RuntimeError(kExitBadInput);
     } catch (const RenderInputError& e) {
       std::cerr << "pitch match: " << e.what() << "\n";
       throw CLI::RuntimeError(kExitBadInput);
@@ -105,7 +129,12 @@ void add_match_command(CLI::App& app) {
     try {
       StepObserver observer;
       if (writer) observer = [&writer](const sim::Simulator& s) { writer->observe(s); };
-      const MatchResult result = run_match(*config, observer);
+      DecideObserver decided;
+      if (plans)
+        decided = [&plans](const sim::Match& m, int slot, const agents::Agent& a, sim::Commands&) {
+          plans->decided(m.world().time, slot, a.plan_view());
+        };
+      const MatchResult result = run_match(*config, observer, decided);
       std::cout << format_result_line(result) << std::endl;
       if (writer) {
         std::cout << "frames: " << writer->written().size() << " PNG files in " << frames->dir << std::endl;

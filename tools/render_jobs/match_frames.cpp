@@ -55,7 +55,11 @@ void LiveFrameWriter::observe(const sim::Simulator& simulator) {
   last_time_ = world.time;
   if (!wanted(world.time)) return;
   const std::string file = (fs::path(options_.dir) / frame_file_name(world.time, 0)).string();
-  render::write_png(file, renderer_->draw(frame));
+  std::vector<std::unique_ptr<render::Overlay>> layers;
+  if (overlays_) layers = overlays_(world.time);
+  std::vector<const render::Overlay*> drawn;
+  for (const auto& l : layers) drawn.push_back(l.get());
+  render::write_png(file, renderer_->draw(frame, drawn));
   written_.push_back(file);
   for (std::size_t k = 0; k < options_.snapshots.size(); ++k)
     if (options_.snapshots[k] == world.time) snapshot_done_[k] = true;

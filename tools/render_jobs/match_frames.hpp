@@ -1,6 +1,7 @@
 // PNG frames of a match while it plays (`pitch match --frames DIR --every N --snapshot
 // 1500,3000`): a run_match observer that draws the world at the chosen cycles.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ class LiveFrameWriter {
   /// Call after every step (a run_match StepObserver).
   void observe(const sim::Simulator& simulator);
 
+  /// Layers drawn over each frame of cycle `time` (e.g. a plan, plan_overlay.hpp).
+  using OverlaySource = std::function<std::vector<std::unique_ptr<render::Overlay>>(int time)>;
+  void set_overlay_source(OverlaySource source) { overlays_ = std::move(source); }
+
   /// The files written so far, in play order.
   const std::vector<std::string>& written() const { return written_; }
   /// The snapshot cycles the match has not reached (yet).
@@ -46,6 +51,7 @@ class LiveFrameWriter {
   render::BallTrail trail_;
   std::vector<std::string> written_;
   std::vector<bool> snapshot_done_;
+  OverlaySource overlays_;
 };
 
 }  // namespace pitch
