@@ -42,12 +42,7 @@ PlannedSituation plan_input(const rules::Context& c, int depth) {
     const bool self = mate && p.unum == f.self_unum;
     info.known = p.enabled && p.type != nullptr && (self || p.age <= (mate ? rules::kMaxReceiverAge : kOpponentMaxAge));
     if (!info.known) continue;
-    info.goalie = p.goalie;
-    info.speed = p.type->player_speed_max;
-    info.reach = p.kickable_area(sp.ball_size);
-    if (p.goalie) info.reach = std::max(info.reach, skills::sure_catch_reach(*p.type, sp));
-    // An opponent unseen for a cycle or more may have turned already.
-    info.delay = !mate && p.age > 0 ? 0 : 1;
+    info = player_info(*p.type, p.goalie, !mate, p.age, sp);
     s.pos[static_cast<std::size_t>(i)] = p.pos;
   }
   const int me = f.self_unum - 1;

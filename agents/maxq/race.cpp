@@ -10,13 +10,13 @@ namespace {
 
 namespace field = sim::field;
 
-/// The logistic of race_probability: p = 1 / (1 + exp(-(kRaceBias + kRaceSlope·advantage))).
-/// A tie on paper is lost more often than not (the lower bounds favour the chasers, the
-/// receiver must also control the ball); see the README for the fit.
-constexpr double kRaceBias = -0.5;
-constexpr double kRaceSlope = 0.9;
-/// A lead this large is a certainty for the race (and the clamp of the advantage).
-constexpr int kSureLead = 12;
+/// The logistic of race_probability: p = 1 / (1 + exp(-(kRaceBias + kRaceSlope·race_lead(advantage)))).
+/// Fitted by maximum likelihood to 40,000 passes raced on the simulator (`pitch races
+/// --passes 40000 --seed 1`; README, "The planner's race"): p = 0.16 at an advantage of -1
+/// or less, 0.44 at a tie on paper, 0.77 at +1, 0.93 at +2 or more (a tie of the simulated
+/// race, the receiver and an opponent within reach in the same cycle, counts as lost).
+constexpr double kRaceBias = -0.2247;
+constexpr double kRaceSlope = 1.4159;
 
 bool off_pitch(sim::Vec2 p) {
   return std::fabs(p.x) > field::kPitchHalfLength || std::fabs(p.y) > field::kPitchHalfWidth;
@@ -72,10 +72,12 @@ int advantage(int ours, int theirs) {
   return std::clamp(theirs - ours, -kSureLead, kSureLead);
 }
 
+int race_lead(int adv) { return std::clamp(adv, kRaceLowLead, kRaceHighLead); }
+
 double race_probability(int adv) {
   if (adv >= kSureLead) return 1.0;
   if (adv <= -kSureLead) return 0.0;
-  return 1.0 / (1.0 + std::exp(-(kRaceBias + kRaceSlope * adv)));
+  return 1.0 / (1.0 + std::exp(-(kRaceBias + kRaceSlope * race_lead(adv))));
 }
 
 }  // namespace agents::maxq

@@ -19,6 +19,8 @@ namespace agents::maxq {
 
 /// Never reached within the horizon.
 inline constexpr int kNever = std::numeric_limits<int>::max();
+/// A lead this large is a certainty for the race (and the clamp of the advantage).
+inline constexpr int kSureLead = 12;
 /// Cycles of a ball path followed (a kick at 3 m/cycle has rolled 95 % of its way by then).
 inline constexpr int kPathCycles = 48;
 
@@ -50,9 +52,20 @@ int first_reach(const BallPath& path, const Racer& r);
 /// The first cycle at which `r` can be within reach of the fixed point `p` (0 when already).
 int cycles_to(const Racer& r, sim::Vec2 p);
 
+/// The advantages race_probability tells apart: simulated passes are won about as often at
+/// every advantage below kRaceLowLead as at kRaceLowLead (a floor near 0.15: a chaser's
+/// lower bound is met less often than a receiver's), and about as often above kRaceHighLead
+/// as at it (a ceiling near 0.95); README, "The planner's race".
+inline constexpr int kRaceLowLead = -1;
+inline constexpr int kRaceHighLead = 2;
+
+/// The advantage as race_probability's logistic sees it: clamped to [kRaceLowLead, kRaceHighLead].
+int race_lead(int advantage);
+
 /// Probability that the side ahead on paper by `advantage` cycles (the other side's first
-/// reach minus its own) really gets the ball first: a logistic in the advantage, fitted from
-/// simulated races (README, "The planner's race"). advantage kNever: certain.
+/// reach minus its own) really gets the ball first: a logistic in race_lead(advantage),
+/// fitted from simulated passes (README, "The planner's race"); certain (0 or 1) at
+/// |advantage| ≥ kSureLead (a race not run).
 double race_probability(int advantage);
 
 /// The advantage of a side that reaches at `ours` over one that reaches at `theirs` (kNever

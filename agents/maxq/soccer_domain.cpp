@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "agents/maxq/possession_value.hpp"
+#include "agents/skills/catch_area.hpp"
 #include "sim/field.hpp"
 
 namespace agents::maxq {
@@ -113,6 +114,17 @@ int SoccerDomain::task_index(TaskRef t) const {
     case kNavTo: return kBehaviourIndexBase + kBehaviours + t.arg;
     default: return kBehaviourIndexBase + 2 * kBehaviours + t.arg;
   }
+}
+
+PlayerInfo player_info(const sim::PlayerType& type, bool goalie, bool opponent, int age, const sim::ServerParams& sp) {
+  PlayerInfo info;
+  info.known = true;
+  info.goalie = goalie;
+  info.speed = type.player_speed_max;
+  info.reach = type.kickable_area(sp.ball_size);
+  if (goalie) info.reach = std::max(info.reach, skills::sure_catch_reach(type, sp));
+  info.delay = opponent && age > 0 ? 0 : 1;
+  return info;
 }
 
 Racer SoccerDomain::racer(const State& s, int i) const {
@@ -269,7 +281,8 @@ Macro SoccerDomain::pass(const State& s, int receiver, int lead) const {
   int who = -1;
   const int opp = opponents_reach(s, path, &who);
   m.applicable = true;
-  m.p = race_probability(advantage(mate, opp));
+  m.advantage = advantage(mate, opp);
+  m.p = race_probability(m.advantage);
   m.next_holder = receiver;
   m.cycles = std::min(mate, kPathCycles);
   m.point = path.at[static_cast<std::size_t>(m.cycles)];

@@ -36,6 +36,7 @@
 #include "agents/maxq/race.hpp"
 #include "planner/domain.hpp"
 #include "sim/params.hpp"
+#include "sim/player_type.hpp"
 #include "sim/vec2.hpp"
 #include "sim/world.hpp"
 
@@ -90,6 +91,11 @@ struct PlayerInfo {
   int delay = 1;         ///< cycles to turn and accelerate
 };
 
+/// A player of type `type` as every decision sees it: its top speed, its kickable area (a
+/// goalie: at least its sure catch reach), and the cycles before it runs at top speed (an
+/// opponent unseen for `age` ≥ 1 cycles may have turned already: 0; else 1).
+PlayerInfo player_info(const sim::PlayerType& type, bool goalie, bool opponent, int age, const sim::ServerParams& sp);
+
 /// The real ball of the root state as the interception table solves it, and the off-ball
 /// choices the agent's situation allows (agents/maxq/maxq_play.cpp fills it).
 struct RootFacts {
@@ -129,6 +135,7 @@ struct Macro {
   sim::Vec2 target;          ///< the kick's target (ball behaviours)
   double speed = 0.0;        ///< the kick's first speed
   double direction = 0.0;    ///< a dribble's direction (rad)
+  int advantage = 0;         ///< a pass's race: the cycle advantage that p is race_probability of
 };
 
 class SoccerDomain {
