@@ -22,6 +22,7 @@ pitch_test_suite(conform pitch_conform)
 pitch_test_suite(render_jobs pitch_render_jobs pitch_match)  # logs and live frames of real matches
 pitch_test_suite(taxi pitch_taxi)
 pitch_test_suite(stats pitch_stats)  # real logs of pitch matches and rcssserver's
+pitch_test_suite(races pitch_races)
 
 # The conformance replay of the recorded rcssserver traces, through the real command.
 add_test(NAME conform_rcss COMMAND pitch_bin conform ${CMAKE_CURRENT_SOURCE_DIR}/data/rcss)

@@ -20,5 +20,6 @@ void add_taxi_command(CLI::App& app);     // tools/cli/taxi_command.cpp
 void add_render_command(CLI::App& app);   // tools/cli/render_command.cpp
 void add_stats_command(CLI::App& app);    // tools/cli/stats_command.cpp
 void add_belief_command(CLI::App& app);   // tools/cli/belief_command.cpp
+void add_races_command(CLI::App& app);    // tools/cli/races_command.cpp
 
 }  // namespace pitch
