@@ -43,13 +43,23 @@ PlannedSituation plan_input(const rules::Context& c, int depth) {
     const bool self = mate && p.unum == f.self_unum;
     info.known = p.enabled && p.type != nullptr && (self || p.age <= (mate ? rules::kMaxReceiverAge : kOpponentMaxAge));
     if (!info.known) continue;
-    info.goalie = p.goalie;
-    info.speed = p.type->player_speed_max;
-    info.reach = p.kickable_area(sp.ball_size);
-    if (p.goalie) info.reach = std::max(info.reach, skills::sure_catch_reach(*p.type, sp));
-    // An opponent unseen for a cycle or more may have turned already.
-    info.delay = !mate && p.age > 0 ? 0 : 1;
+    info = player_info(*p.type, p.goalie, !mate, p.age, sp);
     s.pos[static_cast<std::size_t>(i)] = p.pos;
+  }
+  // Opponents not seen lately are assumed where a team of our formation would stand, their
+  // goalie in front of its goal: a shot is not planned past a goalie nobody looked at (the
+  // number of a far player is not seen, so a goalie is often known only as "a player").
+  bool goalie_known = false;
+  for (int i = kOpponentBase; i < kPlayers; ++i)
+    goalie_known = goalie_known || (d.players[static_cast<std::size_t>(i)].known && d.players[static_cast<std::size_t>(i)].goalie);
+  const sim::PlayerType& default_type = f.input->type(0);
+  for (int i = kOpponentBase; i < kPlayers; ++i) {
+    PlayerInfo& info = d.players[static_cast<std::size_t>(i)];
+    if (info.known) continue;
+    const int unum = i - kOpponentBase + 1;
+    const bool goalie = unum == 1 && !goalie_known;
+    info = player_info(default_type, goalie, true, kOpponentMaxAge, sp);
+    s.pos[static_cast<std::size_t>(i)] = -team_play::home_position(unum, -f.ball, team_play::Layout::Defend);
   }
   const int me = f.self_unum - 1;
   s.actor = me;

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "agents/maxq/possession_value.hpp"
+#include "agents/skills/catch_area.hpp"
 #include "sim/field.hpp"
 
 namespace agents::maxq {
@@ -113,6 +114,17 @@ int SoccerDomain::task_index(TaskRef t) const {
     case kNavTo: return kBehaviourIndexBase + kBehaviours + t.arg;
     default: return kBehaviourIndexBase + 2 * kBehaviours + t.arg;
   }
+}
+
+PlayerInfo player_info(const sim::PlayerType& type, bool goalie, bool opponent, int age, const sim::ServerParams& sp) {
+  PlayerInfo info;
+  info.known = true;
+  info.goalie = goalie;
+  info.speed = type.player_speed_max;
+  info.reach = type.kickable_area(sp.ball_size);
+  if (goalie) info.reach = std::max(info.reach, skills::sure_catch_reach(type, sp));
+  info.delay = opponent && age > 0 ? 0 : 1;
+  return info;
 }
 
 Racer SoccerDomain::racer(const State& s, int i) const {
@@ -271,7 +283,8 @@ Macro SoccerDomain::pass(const State& s, int receiver, int lead) const {
   // Beyond the sure lead the race is won whoever comes later.
   const int opp = opponents_reach(s, path, &who, mate >= kNever - kSureLead ? kNever : mate + kSureLead);
   m.applicable = true;
-  m.p = race_probability(advantage(mate, opp));
+  m.advantage = advantage(mate, opp);
+  m.p = race_probability(m.advantage);
   m.next_holder = receiver;
   m.cycles = std::min(mate, kPathCycles);
   m.point = path.at[static_cast<std::size_t>(m.cycles)];
@@ -303,7 +316,7 @@ Macro SoccerDomain::dribble(const State& s, int d) const {
     }
   }
   m.applicable = true;
-  m.p = margin == kNever ? 1.0 : race_probability(margin);
+  m.p = margin == kNever ? 1.0 : keep_probability(margin);
   m.next_holder = s.actor;
   m.point = end;
   m.cycles = kDribbleCycles;
@@ -318,7 +331,7 @@ Macro SoccerDomain::hold(const State& s) const {
   for (int i = kOpponentBase; i < kPlayers; ++i)
     if (setup_.players[static_cast<std::size_t>(i)].known) opp = std::min(opp, cycles_to(racer(s, i), s.ball));
   m.applicable = true;
-  m.p = race_probability(advantage(kHoldCycles, opp));
+  m.p = keep_probability(advantage(kHoldCycles, opp));
   m.next_holder = s.actor;
   m.point = s.ball;
   m.cycles = kHoldCycles;
@@ -411,14 +424,14 @@ Macro SoccerDomain::off_ball(const State& s, int b) const {
     case kBlock: {
       if (!r.may_block) break;
       const int they_play = loose ? r.opp_cycles + 2 : 2;
-      const double p = kBlockWin * race_probability(advantage(r.block_cycles, they_play));
+      const double p = kBlockWin * keep_probability(advantage(r.block_cycles, they_play));
       m.applicable = true;
       m.reward = p * possession_value(r.block_point) + (1.0 - p) * formation;
       break;
     }
     case kMark: {
       if (!r.may_mark) break;
-      const double p = kMarkShare * race_probability(advantage(r.mark_cycles, kMarkPassCycles));
+      const double p = kMarkShare * keep_probability(advantage(r.mark_cycles, kMarkPassCycles));
       m.applicable = true;
       // A pass to the man that is cut is our ball where he stood instead of theirs.
       m.reward = formation + p * (possession_value(r.man) - their_possession_value(r.man));
