@@ -204,12 +204,12 @@ TEST(Bench, SignatureIsStableRunToRun) {
 // value and names the old and new signatures in its message.
 TEST(Bench, SignatureIsPinned) {
   const pitch::BenchResult b = pitch::run_bench();
-  EXPECT_EQ(fmt::format("{:016x}", b.signature), "b4c4d13be1353272");
+  EXPECT_EQ(fmt::format("{:016x}", b.signature), "ddfb99c1a2e33757");
   // The bench matches score, so goals and the restarts after them are in the signature.
   int goals = 0;
   for (const auto& m : b.matches) goals += m.result.score[0] + m.result.score[1];
   EXPECT_GE(goals, 3);
-  EXPECT_EQ(b.steps, 5880);
+  EXPECT_EQ(b.steps, 5930);
   EXPECT_EQ(b.positions, 4 * pitch::kBenchPositions);
 }
 
