@@ -212,4 +212,44 @@ TEST_F(RenderCommand, MatchWritesLiveFrames) {
       << bad_size.output;
 }
 
+// --overlay plan draws the maxq team's decisions: the same match's frames with the overlay
+// differ from those without it (and only for a planning team), and bad overlay options are
+// named with exit 2.
+TEST_F(RenderCommand, MatchDrawsThePlanOverlay) {
+  const TempDir dir("render_overlay");
+  const std::string match = "match --left maxq --seed 2 --log '" + (dir.path / "m.rcg").string() +
+                            "' server::half_time=5 --server::nr_extra_halfs=0 --server::penalty_shoot_outs=false";
+  const fs::path plain = dir.path / "plain", drawn = dir.path / "drawn";
+  ASSERT_EQ(run(match + " --frames '" + plain.string() + "' --every 10 --frame-size 320x208").exit_code, 0);
+  const PitchRun r = run(match + " --frames '" + drawn.string() + "' --every 10 --frame-size 320x208 --overlay plan");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  int differ = 0;
+  for (const auto& e : fs::directory_iterator(plain)) {
+    const render::Image a = render::read_png(e.path().string());
+    const render::Image b = render::read_png((drawn / e.path().filename()).string());
+    differ += a.rgba != b.rgba;
+  }
+  EXPECT_GT(differ, 0);
+  // A player's own plan (right:9 of the rules team plans nothing: the frames stay plain).
+  const fs::path rules = dir.path / "rules";
+  ASSERT_EQ(run(match + " --frames '" + rules.string() + "' --every 10 --frame-size 320x208 --overlay plan "
+                        "--overlay-player right:9").exit_code,
+            0);
+  for (const auto& e : fs::directory_iterator(plain))
+    EXPECT_EQ(render::read_png(e.path().string()).rgba, render::read_png((rules / e.path().filename()).string()).rgba)
+        << e.path().filename();
+
+  const PitchRun no_frames = run(match + " --overlay plan");
+  EXPECT_EQ(no_frames.exit_code, 2);
+  EXPECT_NE(no_frames.output.find("--overlay needs --frames DIR"), std::string::npos) << no_frames.output;
+  const PitchRun unknown = run(match + " --frames '" + drawn.string() + "' --overlay heat");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("--overlay 'heat': the overlays are: plan"), std::string::npos) << unknown.output;
+  const PitchRun bad_player = run(match + " --frames '" + drawn.string() + "' --overlay plan --overlay-player centre:3");
+  EXPECT_EQ(bad_player.exit_code, 2);
+  EXPECT_NE(bad_player.output.find("--overlay-player 'centre:3': expected left:N or right:N"), std::string::npos)
+      << bad_player.output;
+  EXPECT_EQ(run(match + " --frames '" + drawn.string() + "' --overlay plan --overlay-player left:12").exit_code, 2);
+}
+
 }  // namespace

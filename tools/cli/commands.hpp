@@ -21,5 +21,6 @@ void add_render_command(CLI::App& app);   // tools/cli/render_command.cpp
 void add_stats_command(CLI::App& app);    // tools/cli/stats_command.cpp
 void add_belief_command(CLI::App& app);   // tools/cli/belief_command.cpp
 void add_races_command(CLI::App& app);    // tools/cli/races_command.cpp
+void add_study_command(CLI::App& app);    // tools/cli/study_command.cpp
 
 }  // namespace pitch

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   pitch::add_stats_command(app);
   pitch::add_belief_command(app);
   pitch::add_races_command(app);
+  pitch::add_study_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

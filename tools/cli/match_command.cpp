@@ -34,6 +34,8 @@ struct FrameArgs {
   }
   // Throws RenderInputError.
   LiveFrameOptions options() const {
+    if (dir.empty() && (!overlay.empty() || !overlay_player.empty()))
+      throw RenderInputError("--overlay needs --frames DIR (the frames it is drawn on)");
     if (dir.empty()) throw RenderInputError("--every and --snapshot need --frames DIR (where the frames go)");
     if (!overlay.empty() && overlay != "plan")
       throw RenderInputError("--overlay '" + overlay + "': the overlays are: plan");
