@@ -115,6 +115,24 @@ TEST(BatchRun, RowsDoNotDependOnJobs) {
   EXPECT_NE(by_index(o.rows)[0].seed, rows[0].seed);
 }
 
+// The planning team too: its matches do not depend on the worker threads (its planners keep
+// nothing from one decision to the next that another thread could change).
+TEST(BatchRun, MaxqRowsDoNotDependOnJobs) {
+  const TempDir dir("pitch_batch_maxq");
+  auto config = [&](const char* name, int jobs) {
+    pitch::BatchConfig c = short_run(dir.path / name, 4, jobs);
+    c.run.team_a = "maxq";
+    c.run.team_b = "maxq:search=maxq-op,depth=2";
+    return c;
+  };
+  const auto one = pitch::run_batch(config("one.jsonl", 1));
+  const auto two = pitch::run_batch(config("two.jsonl", 2));
+  expect_same_rows(one.rows, two.rows);
+  int passes = 0;
+  for (const auto& r : one.rows) passes += r.stats.team[0].passes + r.stats.team[1].passes;
+  EXPECT_GT(passes, 0);  // the planners played the ball
+}
+
 TEST(BatchRun, StoppedThenResumedEqualsOneRun) {
   const TempDir dir("pitch_batch");
   const auto full = pitch::run_batch(short_run(dir.path / "full.jsonl", 7, 2));
