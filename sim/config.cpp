@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "sim/param_ranges.hpp"
 #include "sim/param_table.hpp"
@@ -356,16 +357,25 @@ void load_conf_file(Params& params, const std::string& path, ParamOrigins* origi
   if (fs::is_directory(path, ec)) throw ConfigError(path, 0, "", "is a directory, not a conf file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "", "cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path, 0, "", "read error");
+  parse_conf_text(params, text.str(), path, origins);
+}
 
+void parse_conf_text(Params& params, std::string_view text, const std::string& path, ParamOrigins* origins) {
   const std::optional<ParamSection> implied = section_implied_by(path);
-  std::string line;
   int line_no = 0;
-  while (std::getline(in, line)) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {  // lines as std::getline splits them: a last line needs no newline
     ++line_no;
+    const std::size_t nl = text.find('\n', pos);
+    const std::size_t end = nl == std::string_view::npos ? text.size() : nl;
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
     const std::optional<Assignment> a = parse_line(line, path, line_no);
     if (a) set_param(params, a->key, a->value, a->quoted, implied, path, line_no, origins);
   }
-  if (in.bad()) throw ConfigError(path, line_no, "", "read error");
 }
 
 void apply_override(Params& params, std::string_view arg, ParamOrigins* origins) {

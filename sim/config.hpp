@@ -69,6 +69,11 @@ class ParamOrigins {
 /// a value out of its range. Pair checks (minpower <= maxpower, ...) are left to validate().
 void load_conf_file(Params& params, const std::string& path, ParamOrigins* origins = nullptr);
 
+/// The same for conf text held in memory; `path` names it in errors and, when it ends in
+/// server.conf or player.conf, implies the section of unprefixed keys (as for a file).
+void parse_conf_text(Params& params, std::string_view text, const std::string& path,
+                     ParamOrigins* origins = nullptr);
+
 /// Applies one override "server::name=value" or "--server::name=value" (also player::).
 /// Errors are ConfigErrors from the source "command line", line 0.
 void apply_override(Params& params, std::string_view arg, ParamOrigins* origins = nullptr);

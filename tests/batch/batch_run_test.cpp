@@ -143,6 +143,28 @@ TEST(BatchRun, StoppedThenResumedEqualsOneRun) {
   }
 }
 
+TEST(BatchRun, ResultsTextInMemoryReadsAsTheFileWould) {
+  // parse_results (the fuzz target's entry) gives read_results' rows, and the same errors.
+  const TempDir dir("pitch_batch");
+  const fs::path path = dir.path / "r.jsonl";
+  pitch::run_batch(short_run(path, 2, 1));
+  const std::string text = read_all(path);
+  const pitch::ResultsFile file = pitch::read_results(path.string(), false);
+  const pitch::ResultsFile mem = pitch::parse_results(text, "mem.jsonl", false);
+  EXPECT_EQ(mem.run, file.run);
+  expect_same_rows(mem.rows, file.rows);
+  EXPECT_EQ(mem.row_lines, file.row_lines);
+  EXPECT_EQ(mem.complete_bytes, text.size());
+  const std::string cut = text.substr(0, text.size() - 10);
+  EXPECT_TRUE(pitch::parse_results(cut, "mem.jsonl", true).truncated_tail);
+  try {
+    pitch::parse_results(cut, "mem.jsonl", false);
+    ADD_FAILURE() << "no error";
+  } catch (const pitch::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("mem.jsonl:3: the last line is incomplete"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BatchRun, ACutOffLastLineIsDroppedOnResume) {
   const TempDir dir("pitch_batch");
   const fs::path full_path = dir.path / "full.jsonl";

@@ -9,6 +9,7 @@
 
 #include "sim/world.hpp"
 #include "tools/exit_codes.hpp"
+#include "tests/support/test_files.hpp"
 #include "tools/conform/conform.hpp"
 
 namespace {
@@ -145,6 +146,25 @@ TEST(ConformTrace, MalformedTracesNameFileAndLine) {
   } catch (const TraceError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
   }
+}
+
+TEST(ConformTrace, TextInMemoryReadsAsTheFileWould) {
+  // parse_trace (the fuzz target's entry) gives what read_trace gives, and the same errors.
+  const Trace file = read_trace(kData + "tiny_roll.jsonl");
+  const Trace text = parse_trace(pitch::testing::read_text(kData + "tiny_roll.jsonl"), "mem.jsonl");
+  EXPECT_EQ(text.path, "mem.jsonl");
+  EXPECT_EQ(text.scenario, file.scenario);
+  ASSERT_EQ(text.rounds.size(), file.rounds.size());
+  EXPECT_EQ(text.segments.size(), file.segments.size());
+  EXPECT_EQ(text.params.server.ball_decay, file.params.server.ball_decay);
+  try {
+    parse_trace(pitch::testing::read_text(kData + "malformed_command.jsonl"), "mem.jsonl");
+    ADD_FAILURE() << "a malformed trace was accepted";
+  } catch (const TraceError& e) {
+    EXPECT_EQ(e.file(), "mem.jsonl");
+    EXPECT_EQ(e.line(), 4) << e.what();
+  }
+  EXPECT_THROW(parse_trace("", "empty.jsonl"), TraceError);
 }
 
 TEST(ConformReplay, CorruptedRealSegmentFails) {

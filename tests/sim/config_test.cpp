@@ -128,6 +128,32 @@ TEST_F(ConfigTest, UnprefixedNamesTakeTheSectionOfTheFileName) {
   EXPECT_THROW(sim::load_conf_file(p, write("other.conf", "ball_decay = 0.8\n")), sim::ConfigError);
 }
 
+TEST_F(ConfigTest, TextInMemoryReadsAsTheFileWould) {
+  // parse_conf_text (the fuzz target's entry) and load_conf_file agree: the name implies the
+  // section, a last line without its newline counts, errors name the name, line and key.
+  const std::string text = "ball_decay = 0.8\n# c\n\nplayer::pt_max = 2";
+  sim::Params from_file, from_text;
+  sim::ParamOrigins file_origins, text_origins;
+  sim::load_conf_file(from_file, write("server.conf", text), &file_origins);
+  sim::parse_conf_text(from_text, text, "server.conf", &text_origins);
+  EXPECT_EQ(from_text.server.ball_decay, 0.8);
+  EXPECT_EQ(from_text.player.pt_max, 2);
+  EXPECT_EQ(from_file.server.ball_decay, from_text.server.ball_decay);
+  EXPECT_EQ(from_file.player.pt_max, from_text.player.pt_max);
+  ASSERT_NE(text_origins.find("player::pt_max"), nullptr);
+  EXPECT_EQ(text_origins.find("player::pt_max")->line, 4);
+  EXPECT_EQ(file_origins.find("player::pt_max")->line, 4);
+  try {
+    sim::parse_conf_text(from_text, "server::ball_decay = 0.8\r\nserver::ball_decay = x\n", "mem.conf");
+    ADD_FAILURE() << "a bad value was accepted";
+  } catch (const sim::ConfigError& e) {
+    EXPECT_EQ(e.file(), "mem.conf");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.key(), "server::ball_decay");
+  }
+  EXPECT_THROW(sim::parse_conf_text(from_text, "ball_decay = 0.8\n", "other.conf"), sim::ConfigError);
+}
+
 TEST_F(ConfigTest, LaterAssignmentsWin) {
   sim::Params p;
   sim::ParamOrigins origins;

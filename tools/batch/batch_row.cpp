@@ -287,8 +287,10 @@ ResultsFile read_results(const std::string& path, bool allow_truncated_tail) {
   if (!in) throw ResultFileError(path + ": cannot open");
   std::ostringstream buf;
   buf << in.rdbuf();
-  const std::string text = buf.str();
+  return parse_results(buf.str(), path, allow_truncated_tail);
+}
 
+ResultsFile parse_results(const std::string& text, const std::string& path, bool allow_truncated_tail) {
   ResultsFile file;
   std::unordered_map<int, int> line_of_index;
   std::size_t pos = 0;

@@ -106,6 +106,8 @@ struct ResultsFile {
 /// false and there are no rows), else it is an error. Any other bad line,
 /// a missing or wrong-typed key, or a repeated index throws ResultFileError("FILE:LINE: ...").
 ResultsFile read_results(const std::string& path, bool allow_truncated_tail);
+/// The same for the text of a results file held in memory; `path` names it in errors.
+ResultsFile parse_results(const std::string& text, const std::string& path, bool allow_truncated_tail);
 
 /// Several results files of one run (shards, or parts of one) read together.
 struct MergedResults {

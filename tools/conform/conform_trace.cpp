@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string_view>
 #include <type_traits>
 #include <variant>
@@ -560,6 +561,15 @@ bool parse_trainer_command(const std::string& text, const std::vector<TracePlaye
 Trace read_trace(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TraceError(path, 0, "cannot open");
+  return read_trace(in, path);
+}
+
+Trace parse_trace(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  return read_trace(in, path);
+}
+
+Trace read_trace(std::istream& in, const std::string& path) {
   Trace t;
   t.path = path;
   std::string text;

@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <istream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -131,6 +132,9 @@ struct Trace {
 /// printed to 6 significant digits, so a header value is taken only where it differs from
 /// the derived one by more than that rounding (a warning says so).
 Trace read_trace(const std::string& path);
+/// The same for trace text held in memory, or read from a stream; `path` names it in errors.
+Trace parse_trace(const std::string& text, const std::string& path);
+Trace read_trace(std::istream& in, const std::string& path);
 
 /// Parses one trainer command. (player TEAM U) takes a team name of `players` or Left/Right.
 /// False with `error` set when the text is not one of the four forms.
