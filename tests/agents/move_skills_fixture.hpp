@@ -87,7 +87,11 @@ class Draw {
   int below(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   bool chance(double p) { return uniform(0.0, 1.0) < p; }
   double angle() { return uniform(-sim::kPi, sim::kPi); }
-  Vec2 polar(double r_lo, double r_hi) { return Vec2::polar(uniform(r_lo, r_hi), angle()); }
+  Vec2 polar(double r_lo, double r_hi) {
+    // The angle first, as gcc drew it: a call's arguments have no fixed order (clang takes the first first).
+    const double th = angle();
+    return Vec2::polar(uniform(r_lo, r_hi), th);
+  }
 
  private:
   std::mt19937 rng_;

@@ -29,7 +29,11 @@ TEST(SkillsBodyPhysics, OneCycleIsTheSimulatorsToTheBit) {
   int dashes = 0, turns = 0, short_dashes = 0;
   for (int i = 0; i < 3000; ++i) {
     const int type = i % static_cast<int>(solo.types().size());
-    solo.place(type, {draw.uniform(-40.0, 40.0), draw.uniform(-30.0, 30.0)}, draw.angle(), draw.polar(0.0, 1.2));
+    // Draws named in turn, in gcc's order (a call's arguments have no fixed order; clang's differs).
+    const Vec2 vel = draw.polar(0.0, 1.2);
+    const double body = draw.angle();
+    const Vec2 pos{draw.uniform(-40.0, 40.0), draw.uniform(-30.0, 30.0)};
+    solo.place(type, pos, body, vel);
     sim::Player& p = solo.player();
     p.stamina = draw.chance(0.3) ? draw.uniform(0.0, 40.0) : draw.uniform(1000.0, 8000.0);
     p.effort = draw.uniform(solo.types()[static_cast<std::size_t>(type)].effort_min, 1.0);

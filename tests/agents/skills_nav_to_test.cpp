@@ -39,8 +39,12 @@ TEST(SkillsNavTo, ArrivesInThePredictedCycles) {
   for (int i = 0; i < 3000; ++i) {
     const int type = (i * 5) % 18;  // types 0, 5, 10, 15, 2, ...
     const sim::PlayerType& t = solo.types()[static_cast<std::size_t>(type)];
-    solo.place(type, {draw.uniform(-30.0, 30.0), draw.uniform(-20.0, 20.0)}, draw.angle(),
-               draw.polar(0.0, t.player_speed_max * t.player_decay));
+    // Draws named in turn, in the order gcc made them: a call's arguments have no fixed order
+    // (clang draws the first first), and both compilers must test the same situations.
+    const Vec2 vel = draw.polar(0.0, t.player_speed_max * t.player_decay);
+    const double body = draw.angle();
+    const Vec2 pos{draw.uniform(-30.0, 30.0), draw.uniform(-20.0, 20.0)};
+    solo.place(type, pos, body, vel);
     solo.player().stamina = draw.uniform(2500.0, 8000.0);
     // Near points (where back and sideways dashes pay) as often as far ones.
     const double reach_dist = draw.chance(0.5) ? draw.uniform(0.5, 4.0) : draw.uniform(4.0, 30.0);

@@ -51,13 +51,19 @@ struct Chasers final : sim::CycleDriver {
     } else if (p.goalie && to_ball.r() < 2.0) {
       out.push_back(Command::catch_ball(std::atan2(to_ball.y, to_ball.x) * 180.0 / 3.14159265358979323846 - body_deg));
     } else if (to_ball.r() < 2.0 && rng.uniform01() < 0.1) {
-      out.push_back(Command::tackle(rng.drand(-90.0, 90.0), rng.uniform01() < 0.3));
+      // Each draw named in turn: a call's arguments are evaluated in no fixed order (gcc takes
+      // the last first, clang the first), and the scenario must be the same from both.
+      const bool foul = rng.uniform01() < 0.3;
+      out.push_back(Command::tackle(rng.drand(-90.0, 90.0), foul));
     } else {
       double a = std::atan2(to_ball.y, to_ball.x) * 180.0 / 3.14159265358979323846 - body_deg;
       while (a > 180.0) a -= 360.0;
       while (a < -180.0) a += 360.0;
       if (std::fabs(a) > 15.0) out.push_back(Command::turn(a));
-      else out.push_back(Command::dash(rng.drand(30.0, 100.0), rng.uniform01() < 0.2 ? rng.drand(-90.0, 90.0) : 0.0));
+      else {
+        const double dir = rng.uniform01() < 0.2 ? rng.drand(-90.0, 90.0) : 0.0;  // drawn first, as gcc did
+        out.push_back(Command::dash(rng.drand(30.0, 100.0), dir));
+      }
     }
     const double u = rng.uniform01();
     if (u < 0.05) out.push_back(Command::say("ball " + std::to_string(slot)));

@@ -121,7 +121,8 @@ TEST(RcgNumberText, MatchesOstreamOnManyValues) {
     const double field = rng.drand(-60.0, 60.0);
     const double quantized = std::rint(field / 0.0001) * 0.0001;
     const double angle = std::rint(rng.drand(-180.0, 180.0) / 0.001) * 0.001;
-    const double wide = std::ldexp(rng.drand(-1.0, 1.0), static_cast<int>(rng.next() % 200) - 100);
+    const int exponent = static_cast<int>(rng.next() % 200) - 100;  // drawn first: gcc's order of the two arguments
+    const double wide = std::ldexp(rng.drand(-1.0, 1.0), exponent);
     std::uint64_t bits = rng.next();
     double raw = 0.0;
     std::memcpy(&raw, &bits, sizeof raw);

@@ -60,14 +60,18 @@ MatchSummary play_match(std::uint64_t seed, int max_steps) {
       } else if (r < 0.8) {
         s.execute(slot, sim::Command::dash(100.0));
       } else if (r < 0.9) {
-        s.execute(slot, sim::Command::kick(agent.drand(0.0, 100.0), agent.drand(-180.0, 180.0)));
+        // Draws named in turn (a call's arguments have no fixed order: gcc takes the last first).
+        const double dir = agent.drand(-180.0, 180.0);
+        s.execute(slot, sim::Command::kick(agent.drand(0.0, 100.0), dir));
       } else if (r < 0.95) {
-        s.execute(slot, sim::Command::tackle(agent.drand(-90.0, 90.0), agent.uniform01() < 0.5));
+        const bool foul = agent.uniform01() < 0.5;
+        s.execute(slot, sim::Command::tackle(agent.drand(-90.0, 90.0), foul));
       } else if (p.goalie) {
         s.execute(slot, sim::Command::catch_ball(ball_dir));
       } else if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::AfterGoal_Left ||
                  w.mode == PlayMode::AfterGoal_Right) {
-        s.execute(slot, sim::Command::move(-agent.drand(1.0, 50.0), agent.drand(-30.0, 30.0)));
+        const double y = agent.drand(-30.0, 30.0);
+        s.execute(slot, sim::Command::move(-agent.drand(1.0, 50.0), y));
       }
     }
     const int time_before = w.time;
