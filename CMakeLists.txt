@@ -15,6 +15,24 @@ if(PITCH_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Sanitized build (CI runs the whole suite in it): AddressSanitizer with LeakSanitizer, and
+# UndefinedBehaviorSanitizer; the first report of either ends the process with an error.
+option(PITCH_SANITIZE "Build everything with -fsanitize=address,undefined -fno-sanitize-recover=all" OFF)
+# libFuzzer targets of the parsers of outside text (tests/fuzz); clang only.
+option(PITCH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(PITCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(PITCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PITCH_FUZZ=ON needs clang (libFuzzer); this is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+endif()
+# Precompiled gtest and standard headers for the test suites: the sanitized clang build turns
+# it on to save build time in CI (the gcc build compiles every header itself).
+option(PITCH_TEST_PCH "Precompile gtest and standard headers for the test suites" OFF)
+
 find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -35,3 +53,6 @@ add_subdirectory(agents)
 add_subdirectory(render)
 add_subdirectory(tools)
 add_subdirectory(tests)
+if(PITCH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

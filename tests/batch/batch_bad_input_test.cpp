@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/pitch_binary.hpp"
+#include "tests/support/sanitizers.hpp"
 #include "tests/support/test_files.hpp"
 
 namespace {
@@ -128,12 +129,17 @@ TEST_F(BatchBadInput, MergeReadsTheHeadersBatchWrites) {
 
 TEST_F(BatchBadInput, TheLargestRunStartsWithoutSizingItsRows) {
   // With 2^31 - 1 matches nothing may be sized by --matches: under a 3 GB address-space limit
-  // the first row is written, then SIGINT stops the run as usual.
+  // the first row is written, then SIGINT stops the run as usual. (Sanitized, the limit is
+  // ASan's: no allocation over 3 GB, and the process killed once it holds 3 GB.)
   const std::string out = p("huge.jsonl");
+  const std::string limit =
+      pitch::testing::kAddressSanitizer
+          ? "ASAN_OPTIONS=\"$ASAN_OPTIONS:max_allocation_size_mb=3000:hard_rss_limit_mb=3000:allocator_may_return_null=0\" "
+          : "ulimit -v 3000000; ";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    const std::string cmd = "ulimit -v 3000000; exec " + pitch_binary().string() +
+    const std::string cmd = limit + "exec " + pitch_binary().string() +
                             " batch --matches 2147483647 --jobs 1 --out " + out + kShort + " >" + p("co") + " 2>" +
                             p("ce");
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
