@@ -167,27 +167,6 @@ Plan Planners::plan(const PlannedSituation& situation, const MaxqOptions& option
   return p;
 }
 
-Plan plan(SoccerDomain& domain, const PlannedSituation& situation, const MaxqOptions& options) {
-  domain.begin(situation.setup);
-  planner::SplitMix64Source rng(0);
-  Plan p;
-  if (options.search == Search::BestFirst) {
-    auto o = best_first_options(options);
-    o.max_search_step = situation.setup.attack_depth;
-    planner::BestFirst<SoccerDomain> search(domain, o, rng);
-    const auto e = search.evaluate(domain.root(), situation.root);
-    p.behaviour = e.action;
-    p.value = e.value;
-  } else {
-    planner::MaxqOp<SoccerDomain> search(domain, maxq_op_options(options), rng);
-    const auto e = search.evaluate(domain.root(), situation.root);
-    p.behaviour = e.action;
-    p.value = e.value;
-  }
-  p.models = domain.models();
-  return p;
-}
-
 std::string behaviour_name(int b) {
   if (b >= kShootBase && b < kPassBase) return "shot";
   if (b >= kPassBase && b < kDribbleBase) return "pass " + std::to_string((b - kPassBase) / kLeads + 1);

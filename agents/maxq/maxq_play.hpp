@@ -56,8 +56,6 @@ class Planners {
   MaxqOptions made_for_;
 };
 
-/// Runs the planner of `options` on `situation` with fresh planners over `domain`.
-Plan plan(SoccerDomain& domain, const PlannedSituation& situation, const MaxqOptions& options);
 
 /// The body command that carries out behaviour `b` (its model `m` from the root state).
 std::optional<sim::Command> carry_out(const rules::Context& c, int b, const Macro& m);

@@ -208,6 +208,16 @@ TEST(MaxqRace, ProbabilityRisesWithTheAdvantage) {
   EXPECT_EQ(race_probability(advantage(3, kNever)), 1.0);
   EXPECT_EQ(race_probability(advantage(kNever, 3)), 0.0);
   EXPECT_LT(race_probability(0), 0.5);
+  // A ball at the feet: kept as the margin grows, certain beyond the sure lead.
+  last = 0.0;
+  for (int margin = -12; margin <= 12; ++margin) {
+    EXPECT_GE(keep_probability(margin), last) << margin;
+    last = keep_probability(margin);
+  }
+  EXPECT_EQ(keep_probability(kSureLead), 1.0);
+  EXPECT_EQ(keep_probability(-kSureLead), 0.0);
+  EXPECT_LT(keep_probability(-2), 0.1);  // an opponent there first: mostly lost (no floor of the pass fit)
+  EXPECT_LT(keep_probability(-2), race_probability(-2));
   EXPECT_GT(race_probability(3), 0.85);
 }
 
@@ -231,6 +241,9 @@ void place(PlannedSituation& ps, int i, sim::Vec2 p) {
   ps.root.pos[static_cast<std::size_t>(i)] = p;
   ps.setup.players[static_cast<std::size_t>(i)].known = true;
 }
+// A decision of planners made for it (nothing kept from an earlier one).
+Plan fresh_plan(const PlannedSituation& ps, const MaxqOptions& o) { return Planners().plan(ps, o); }
+
 std::string name_of(int b) {
   if (b < kPassBase) return "shoot";
   if (b < kDribbleBase) return "pass to " + std::to_string((b - kPassBase) / kLeads + 1);
@@ -244,15 +257,15 @@ TEST(MaxqDecision, ShootsPastAGoalieOutOfPositionWhenPressed) {
   place(ps, kOpponentBase + 4, {43.2, -2.6});  // two defenders on the ball
   place(ps, kOpponentBase + 5, {42.0, -1.7});
   ps.root.key = SoccerDomain::hash(ps.root);
-  SoccerDomain domain;
+  Planners planners;
   for (const Search search : {Search::BestFirst, Search::MaxqOp}) {
     MaxqOptions o;
     o.search = search;
-    const Plan p = plan(domain, ps, o);
+    const Plan p = planners.plan(ps, o);
     EXPECT_LT(p.behaviour, kPassBase) << name_of(p.behaviour);
     EXPECT_GT(p.value, 0.5);
     // At the far post, away from the goalie.
-    EXPECT_GT(domain.macro(ps.root, p.behaviour).target.y, 0.0);
+    EXPECT_GT(planners.domain().macro(ps.root, p.behaviour).target.y, 0.0);
   }
 }
 
@@ -263,11 +276,11 @@ TEST(MaxqDecision, PassesToTheFreeForwardWhenPressedInMidfield) {
   place(ps, 10, {18.0, -8.0});                // our forward 11 free ahead
   place(ps, kOpponentBase, {50.0, 0.0});
   ps.root.key = SoccerDomain::hash(ps.root);
-  SoccerDomain domain;
-  const Plan p = plan(domain, ps, MaxqOptions{});
+  Planners planners;
+  const Plan p = planners.plan(ps, MaxqOptions{});
   // A pass, or a clear that the forward wins: the ball goes to number 11, most likely kept.
   ASSERT_GE(p.behaviour, kPassBase);
-  const Macro& m = domain.macro(ps.root, p.behaviour);
+  const Macro& m = planners.domain().macro(ps.root, p.behaviour);
   EXPECT_EQ(m.next_holder, 10) << name_of(p.behaviour);
   EXPECT_GT(m.p, 0.8);
 }
@@ -283,16 +296,16 @@ TEST(MaxqDecision, DeeperSearchValuesTheReceiversShot) {
   place(ps, kOpponentBase + 4, {44.0, -14.0});  // the last defender, far from 10: he is onside
   place(ps, 9, {34.0, 8.0});                    // our 10, free in front of goal
   ps.root.key = SoccerDomain::hash(ps.root);
-  SoccerDomain domain;
+  Planners planners;
   MaxqOptions o;
   o.depth = 2;
   ps.setup.attack_depth = 2;
-  const Plan deep = plan(domain, ps, o);
+  const Plan deep = planners.plan(ps, o);
   ASSERT_GE(deep.behaviour, kPassBase);
   EXPECT_EQ((deep.behaviour - kPassBase) / kLeads, 9) << name_of(deep.behaviour);
   o.depth = 1;
   ps.setup.attack_depth = 1;
-  const Plan shallow = plan(domain, ps, o);
+  const Plan shallow = planners.plan(ps, o);
   EXPECT_GT(deep.value, shallow.value + 0.2);
 }
 
@@ -302,21 +315,20 @@ TEST(MaxqDecision, SameInputSameChoiceAndBudgetsAreCounts) {
   for (int i = 0; i < kPlayers; ++i)
     if (i != 8) place(ps, i, random_point(rng));
   ps.root.key = SoccerDomain::hash(ps.root);
-  SoccerDomain a, b;
   MaxqOptions o;
   o.nodes = 4;
-  const Plan pa = plan(a, ps, o), pb = plan(b, ps, o);
+  const Plan pa = fresh_plan(ps, o), pb = fresh_plan(ps, o);
   EXPECT_EQ(pa.behaviour, pb.behaviour);
   EXPECT_EQ(pa.value, pb.value);
   EXPECT_EQ(pa.models, pb.models);
   // A larger node budget computes more models.
   o.nodes = 32;
-  EXPECT_GT(plan(a, ps, o).models, pa.models);
+  EXPECT_GT(fresh_plan(ps, o).models, pa.models);
   // Planners kept from decision to decision (as the agent keeps them) decide as fresh ones.
   Planners kept;
   for (const int nodes : {4, 32, 4}) {
     o.nodes = nodes;
-    const Plan fresh = plan(b, ps, o), again = kept.plan(ps, o);
+    const Plan fresh = fresh_plan(ps, o), again = kept.plan(ps, o);
     EXPECT_EQ(fresh.behaviour, again.behaviour);
     EXPECT_EQ(fresh.value, again.value);
     EXPECT_EQ(fresh.models, again.models);
